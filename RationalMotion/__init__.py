@@ -7,3 +7,6 @@ It never imports FreeCAD.
 from .nurbs import NurbsCurve, NurbsSurface, curve_from_homogeneous  # noqa: F401
 
 __version__ = "0.1.0"
+from .motion import Motion  # noqa: F401,E402
+from . import motions  # noqa: F401,E402
+from .sweep import sweep  # noqa: F401,E402

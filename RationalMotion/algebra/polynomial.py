@@ -99,7 +99,8 @@ class Poly:
         c = list(check_coefficients(coeffs, what))
         while len(c) > 1 and c[-1] == 0:
             c.pop()
-        self.coeffs = tuple(c)
+        self.coeffs = tuple(int(x) if type(x) is Fraction and x.denominator == 1 else x
+                            for x in c)
 
     @classmethod
     def _raw(cls, coeffs):
@@ -109,7 +110,8 @@ class Poly:
             c.pop()
         if not c:
             c = [0]
-        p.coeffs = tuple(c)
+        p.coeffs = tuple(int(x) if type(x) is Fraction and x.denominator == 1 else x
+                         for x in c)
         return p
 
     # -- basic facts -------------------------------------------------------
