@@ -67,7 +67,7 @@ Degenerate cases (all decided with the relative tolerance ``rtol``)
 >>> m1 = EquiformMotion([1, 1j], [0, 1])       # a = 1 + i t, b = t
 >>> m1.pole(0), m1.spiral_constant(0)
 (1j, 1j)
->>> plan = PolePlan([m1, EquiformMotion([2, 1], [1j, 0, 1])], 0)
+>>> plan = PolePlan([m1, EquiformMotion([2, 1], [1, 1])], 0)
 >>> sorted(plan.relative_poles)
 [(0, 1), (0, 2), (1, 2)]
 >>> check_plan(plan).max_violation < 1e-12
@@ -582,8 +582,8 @@ class EquiformMotion:
         coordinates of ``self``, is ``self.moving_coordinates(self.pole(t), t)``.
 
         >>> m = EquiformMotion([1, 1j], [0, 1])
-        >>> m.inverse().spiral_constant(0)
-        (-0-1j)
+        >>> m.inverse().spiral_constant(0) == -m.spiral_constant(0)
+        True
         """
         return EquiformMotion(self._D.coefficients(), (-self._B).coefficients(),
                               self._A.coefficients())
@@ -622,8 +622,10 @@ class EquiformMotion:
         ``z = (a z' + b)/d``: ``x0 = |d|^2`` (``d`` itself if real), ``x1 + i x2 =
         (a z' + b) conj(d)``, ``x3 = 0``.
 
-        >>> EquiformMotion([1, 1j], [0, 1]).trajectory_polynomials(1)
-        [(1,), (1, 1), (0, 1), (0,)]
+        >>> EquiformMotion([1, 1j], [0, 1]).trajectory_polynomials(1)   # x = 1 + t, y = t
+        [(1,), (1, 1), (0, 1.0), (0,)]
+        >>> EquiformMotion([1, 1], [Fraction(1, 3)]).trajectory_polynomials(2)
+        [(1,), (Fraction(7, 3), 2), (0,), (0,)]
         """
         zr, zi = _parse_number(z_prime, "z_prime")
         N = self._A * _CPoly((zr,), (zi,)) + self._B
@@ -670,8 +672,8 @@ class PolePlan:
     >>> m1 = EquiformMotion([1, 1j], [0, 1])
     >>> m2 = EquiformMotion([1, 1], [0])             # dilation about 0: pole 0, c = 1
     >>> plan = PolePlan([m1, m2], 0)
-    >>> plan.n, plan.relative_poles[(0, 1)], plan.relative_poles[(0, 2)]
-    (3, 1j, 0j)
+    >>> plan.n, plan.relative_poles[(0, 1)] == 1j, plan.relative_poles[(0, 2)] == 0
+    (3, True, True)
     >>> plan.relative_poles[(1, 2)]                  # (i * i - 1 * 0)/(i - 1)
     (0.5+0.5j)
     """
@@ -827,8 +829,8 @@ class PolePlan:
         ``c = c p = 0``).  A and C are imaginary.
 
         >>> A, B, C = PolePlan.from_states([1j, 1], [1j, 0]).circle_coefficients(0, 1, 2)
-        >>> B / A                       # centre of the circle through 0, i, (1+i)/2
-        0.5j
+        >>> B / A == 0.5j               # centre of the circle through 0, i, (1+i)/2
+        True
         """
         key = self._key(i, j, k)
         c = [self.spiral_constants[x] for x in key]
@@ -855,8 +857,9 @@ class PolePlan:
         :class:`Line` when ``A = 0`` (the relative spiral constants have equal
         arguments mod pi): ``conj(B) z - B zbar + C = 0``.
 
-        >>> PolePlan.from_states([1j, 1], [1j, 0]).three_pole_circle(0, 1, 2)
-        Circle(centre=0.5j, radius=0.5)
+        >>> q = PolePlan.from_states([1j, 1], [1j, 0]).three_pole_circle(0, 1, 2)
+        >>> q.centre == 0.5j, q.radius
+        (True, 0.5)
         """
         key = self._key(i, j, k)
         A, B, C = self.circle_coefficients(*key)
@@ -1109,10 +1112,12 @@ def check_plan(plan):
             terms = abs(A) * abs(z) ** 2 + 2 * abs(B) * abs(z) + abs(C)
             res = A * z * z.conjugate() + B.conjugate() * z - B * z.conjugate() + C
             put(f"(4.7) of Q{key} at p{pair}", abs(res) / terms if terms else 0.0)
-        sA = abs(A) + abs(B) * 0 + 1e-300
-        put(f"Re A of Q{key}", abs(A.real) / max(abs(A), abs(plan.spiral_constants[j]
-                                                          - plan.spiral_constants[i]) ** 2, 1e-300)
-            if sA else 0.0)
+        cs = [plan.spiral_constants[x] for x in key]
+        ws = [plan._w[x] for x in key]
+        nA = max(abs(x - y) for x, y in itertools.combinations(cs, 2)) ** 2
+        nC = max(abs(x - y) for x, y in itertools.combinations(ws, 2)) ** 2
+        put(f"A of Q{key} imaginary", abs(A.real) / nA if nA else 0.0)
+        put(f"C of Q{key} imaginary", abs(C.real) / nC if nC else 0.0)
         s = plan.target_points[key]
         if is_finite_point(s):
             put(f"s{key} on Q{key}", _on(Q, s, L))
@@ -1147,6 +1152,10 @@ def check_plan(plan):
                 put(f"s{tr} on target line {key}", _on(line, s, max(L, abs(s))))
             elif s.kind == "infinite" and s.direction is not None:
                 put(f"s{tr} (at infinity) parallel to target line {key}",
+                    abs((s.direction * line.direction.conjugate()).imag))
+            elif s.kind == "undetermined" and s.direction is not None:
+                # any point of the line Q is a target point: Q must be the target line
+                put(f"s{tr} (undetermined on Q{tr}) Q{tr} parallel to target line {key}",
                     abs((s.direction * line.direction.conjugate()).imag))
             else:
                 skipped.append(f"s{tr} on target line {key}: {s.kind}")
