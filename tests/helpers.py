@@ -1,0 +1,83 @@
+"""Independent reference routes used by the tests (not the package's own code paths)."""
+from fractions import Fraction
+
+import numpy as np
+
+
+def qmul_np(q, r):
+    """Quaternion product written from eq. 3 of seed 000 with numpy vectors."""
+    q0, qv = q[0], np.asarray(q[1:])
+    r0, rv = r[0], np.asarray(r[1:])
+    return np.concatenate([[q0 * r0 - qv @ rv], q0 * rv + r0 * qv + np.cross(qv, rv)])
+
+
+def polyval(coeffs, t):
+    acc = 0.0
+    for c in reversed(list(coeffs)):
+        acc = acc * t + float(c)
+    return acc
+
+
+def dq_apply(primal, dual, p, t):
+    """Image of point p under Q(t) = P + eps D via x -> (|P|^2, 2 Vec(D ~P) + P x ~P)."""
+    P = np.array([polyval(c, t) for c in primal])
+    D = np.array([polyval(c, t) for c in dual])
+    Pc = P * np.array([1, -1, -1, -1])
+    x = np.concatenate([[0.0], p])
+    rot = qmul_np(qmul_np(P, x), Pc)[1:]
+    tr = 2 * qmul_np(D, Pc)[1:]
+    return (tr + rot) / (P @ P)
+
+
+def de_casteljau_rational(hpoles, s):
+    """Point of a rational Bézier curve from homogeneous poles (x0 first), at s in [0,1]."""
+    pts = [np.array([float(c) for c in h]) for h in hpoles]
+    while len(pts) > 1:
+        pts = [(1 - s) * a + s * b for a, b in zip(pts[:-1], pts[1:])]
+    return pts[0][1:] / pts[0][0]
+
+
+def bspline_point(degree, knots, poles, weights, u):
+    """Scalar Cox-de Boor (recursive definition), for checking the vectorized evaluator."""
+    knots = np.asarray(knots, float)
+    n = len(poles)
+
+    def N(i, p, u):
+        if p == 0:
+            if knots[i] <= u < knots[i + 1]:
+                return 1.0
+            if u == knots[-1] and knots[i] < u == knots[i + 1] and i == n - 1:
+                return 1.0
+            return 0.0
+        a = 0.0
+        if knots[i + p] > knots[i]:
+            a = (u - knots[i]) / (knots[i + p] - knots[i]) * N(i, p - 1, u)
+        b = 0.0
+        if knots[i + p + 1] > knots[i + 1]:
+            b = (knots[i + p + 1] - u) / (knots[i + p + 1] - knots[i + 1]) * N(i + 1, p - 1, u)
+        return a + b
+
+    num = np.zeros(3)
+    den = 0.0
+    for i in range(n):
+        b = N(i, degree, u) * weights[i]
+        num += b * np.asarray(poles[i], float)
+        den += b
+    return num / den
+
+
+def rational_circle_arc(center, radius, a0, a1, normal_z=True):
+    """Exact homogeneous quadratic of a circular arc through angle a0..a1 (< pi), as
+    (x0, x1, x2, x3) coefficient lists for t in [0, 1] (independent of the package)."""
+    # standard rational quadratic Bezier arc: P0, P1 (weight cos(h)), P2
+    h = (a1 - a0) / 2
+    c = np.asarray(center, float)
+    P0 = c + radius * np.array([np.cos(a0), np.sin(a0), 0])
+    P2 = c + radius * np.array([np.cos(a1), np.sin(a1), 0])
+    P1 = c + radius / np.cos(h) * np.array([np.cos(a0 + h), np.sin(a0 + h), 0])
+    w = np.cos(h)
+    return P0, P1, P2, w
+
+
+def exact_fraction_matrix(B):
+    return [[Fraction(x) for x in row] for row in B]
