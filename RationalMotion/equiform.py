@@ -112,11 +112,15 @@ class Circle:
 
     def distance(self, z):
         """Euclidean distance of ``z`` (scalar or array) from the circle."""
-        d = np.abs(np.abs(np.asarray(z, dtype=complex) - self.centre) - self.radius)
+        d = np.abs(np.abs(_points(z, "Circle.distance z") - self.centre) - self.radius)
         return float(d) if np.ndim(d) == 0 else d
 
     def contains(self, z, tol=1e-9):
-        """``distance(z) <= tol``."""
+        """``distance(z) <= tol`` (for all z).
+
+        >>> Circle(0, 1).contains([1, 1j]), Circle(0, 1).contains(0.5)
+        (True, False)
+        """
         return bool(np.all(self.distance(z) <= tol))
 
 
@@ -145,12 +149,16 @@ class Line:
         if self.point is None:
             raise ValueError("distance: this is the line at infinity; no finite point "
                              "has a finite distance from it")
-        zz = np.asarray(z, dtype=complex) - self.point
+        zz = _points(z, "Line.distance z") - self.point
         d = np.abs((zz * np.conj(self.direction)).imag)
         return float(d) if np.ndim(d) == 0 else d
 
     def contains(self, z, tol=1e-9):
-        """``distance(z) <= tol``."""
+        """``distance(z) <= tol`` (for all z).
+
+        >>> Line(1j, 1).contains([5 + 1j, -2 + 1j])
+        True
+        """
         return bool(np.all(self.distance(z) <= tol))
 
 
@@ -162,13 +170,22 @@ class TargetLine(Line):
     tangent there.  ``point is None`` means the line at infinity (all four
     three-pole circles are lines).  ``target_points`` maps the four index
     triples to the target points.
+
+    >>> plan = PolePlan.from_states([1j, 1, 2j], [1j, 0, 1])
+    >>> line = plan.target_lines[(0, 1, 2, 3)]
+    >>> line.point == line.four_pole, sorted(line.target_points)
+    (True, [(0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)])
     """
     four_pole: object = None
     target_points: dict = field(default_factory=dict)
 
     @property
     def at_infinity(self):
-        """True for the line at infinity."""
+        """True for the line at infinity (all circles of Satz 2 are lines).
+
+        >>> PolePlan.from_states([1j, 2j, 3j], [0, 1, 1j]).target_lines[(0, 1, 2, 3)].at_infinity
+        True
+        """
         return self.point is None
 
 
@@ -354,11 +371,6 @@ class _CPoly:
         """Boolean array: ``self(t)`` is zero up to rounding."""
         return np.abs(self(t)) <= _ZERO_FACTOR * _EPS * self.magnitude(t)
 
-    def negligible(self):
-        """All coefficients zero up to rounding relative to the largest one."""
-        c = np.abs(self._numeric())
-        return bool(np.all(c <= _ZERO_FACTOR * _EPS * max(1.0, float(c.max()))))
-
     def text(self):
         return " + ".join(f"({c!r})*t^{k}" if k else f"({c!r})"
                           for k, c in enumerate(self.coefficients()))
@@ -374,12 +386,15 @@ def _times(t, what="t"):
         raise ValueError(f"{what}: could not read {t!r} as real number(s); give a real number "
                          "or an array of real numbers (complex times are not allowed)") from None
     if not np.all(np.isfinite(arr)):
-        bad = arr[~np.isfinite(arr)].ravel()[0]
+        bad = float(arr[~np.isfinite(arr)].ravel()[0])
         raise ValueError(f"{what}: got the non-finite time {bad!r}; give finite real numbers")
     return arr, arr.ndim == 0
 
 
 def _points(z, what="z"):
+    if isinstance(z, SpecialPoint):
+        raise ValueError(f"{what}: got {z!r}, which is not a finite point; test plan elements "
+                         "with is_finite_point() first")
     if isinstance(z, (str, bytes)):
         raise ValueError(f"{what}: got the string {z!r}; give complex number(s) x + 1j*y")
     try:
@@ -388,7 +403,7 @@ def _points(z, what="z"):
         raise ValueError(f"{what}: could not read {z!r} as complex number(s); give x + 1j*y "
                          "or an array of them") from None
     if not np.all(np.isfinite(arr)):
-        bad = arr[~np.isfinite(arr)].ravel()[0]
+        bad = complex(arr[~np.isfinite(arr)].ravel()[0])
         raise ValueError(f"{what}: got the non-finite point {bad!r}; give finite numbers")
     return arr
 
@@ -419,10 +434,10 @@ class EquiformMotion:
         A = _CPoly.parse(a, "a")
         B = _CPoly.parse(b, "b")
         D = _CPoly.parse(denominator, "denominator")
-        if D.is_zero() or D.negligible():
+        if D.is_zero():
             raise ValueError(f"denominator: d(t) = {D.text()} is identically zero; give a "
                              "nonzero polynomial (the default [1] is a polynomial motion)")
-        if A.is_zero() or A.negligible():
+        if A.is_zero():
             raise ValueError(f"a: a(t) = {A.text()} is identically zero, so the moving plane "
                              "collapses to a point; give a(t) with nonzero coefficients, e.g. "
                              "a=[1, 1j]")
@@ -669,6 +684,12 @@ class PolePlan:
     map to the paper's ``(c1, p1), (c2, p2)``.  ``rtol`` is the relative
     tolerance of every degeneracy decision.  Elements are computed lazily.
 
+    Attributes: ``n`` (number of systems, fixed frame included), ``t`` (None
+    for :meth:`from_states`), ``motions``, ``spiral_constants`` (``c_0 = 0``
+    first), ``poles`` (``poles[0] is None``; ``poles[k]`` is p_k of
+    Sigma_k/Sigma_0), ``scale`` (diameter of the set of relative poles, the
+    length unit of :func:`check_plan`).
+
     >>> m1 = EquiformMotion([1, 1j], [0, 1])
     >>> m2 = EquiformMotion([1, 1], [0])             # dilation about 0: pole 0, c = 1
     >>> plan = PolePlan([m1, m2], 0)
@@ -817,7 +838,11 @@ class PolePlan:
 
     @property
     def relative_poles(self):
-        """{(a, b): p_ab} for all C(n, 2) pairs (3.2)."""
+        """{(a, b): p_ab} for all C(n, 2) pairs (3.2): ``(c_a p_a - c_b p_b)/(c_a - c_b)``.
+
+        >>> len(PolePlan.from_states([1j, 1, 2j], [1j, 0, 1]).relative_poles)   # C(4, 2)
+        6
+        """
         return dict(self._rp)
 
     # -- three-pole circles ----------------------------------------------------
@@ -873,7 +898,11 @@ class PolePlan:
 
     @cached_property
     def three_pole_circles(self):
-        """{(a, b, c): Circle or Line} for all C(n, 3) triples (4.7, 4.8)."""
+        """{(a, b, c): Circle or Line} for all C(n, 3) triples (4.7, 4.8): centre B/A.
+
+        >>> len(PolePlan.from_states([1j, 1, 2j], [1j, 0, 1]).three_pole_circles)   # C(4, 3)
+        4
+        """
         return {key: self.three_pole_circle(*key)
                 for key in itertools.combinations(range(self.n), 3)}
 
@@ -903,7 +932,11 @@ class PolePlan:
         """{(a, b): Circle or Line} for the C(n-1, 2) pairs of moving systems (observer Sigma_0).
 
         Pairs with the fixed frame are left out: there the "circle" is the point
-        circle at the pole (only the pole has speed 0).
+        circle at the pole (only the pole has speed 0).  (3.6): ``|z - p1| : |z - p2|
+        = rho2 : rho1``.
+
+        >>> PolePlan.from_states([1j, 1], [1j, 0]).apollonius_circles   # rho1 = rho2
+        {(1, 2): Line(point=0.5j, direction=(-1+0j))}
         """
         return {(a, b): self.apollonius_circle(a, b, 0)
                 for a, b in itertools.combinations(range(1, self.n), 2)}
@@ -937,6 +970,12 @@ class PolePlan:
         Observer ``i`` (the smallest index), systems ``j, k``.  When Q_ijk is a
         line, the velocities on it are parallel: the target point is at infinity
         in that direction, or undetermined if they run along the line.
+
+        >>> plan = PolePlan.from_states([1j, 1], [1j, 0])
+        >>> plan.target_point(0, 1, 2) == plan.target_point_from(2, 0, 1) == 0
+        True
+        >>> PolePlan.from_states([1j, 2j], [0, 1]).target_point(0, 1, 2).kind
+        'infinite'
         """
         key = self._key(i, j, k)
         Q = self.three_pole_circles[key]
@@ -953,7 +992,11 @@ class PolePlan:
 
     @cached_property
     def target_points(self):
-        """{(a, b, c): s_abc} for all C(n, 3) triples (3.7); SpecialPoint where not finite."""
+        """{(a, b, c): s_abc} for all C(n, 3) triples (3.7); SpecialPoint where not finite.
+
+        >>> PolePlan.from_states([1j, 1], [1j, 0]).target_points
+        {(0, 1, 2): 0j}
+        """
         return {key: self.target_point(*key) for key in itertools.combinations(range(self.n), 3)}
 
     # -- four-poles ----------------------------------------------------------------
@@ -987,6 +1030,12 @@ class PolePlan:
         """Four-pole v_abcd (5.4; Satz 2), or a :class:`SpecialPoint`.
 
         Evaluated with the best-conditioned of the four observers.
+
+        >>> plan = PolePlan.from_states([1j, 1, 2j], [1j, 0, 1])
+        >>> v = plan.four_pole(0, 1, 2, 3)
+        >>> all(plan.three_pole_circles[k].distance(v) < 1e-12
+        ...     for k in [(0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)])
+        True
         """
         key = self._key(a, b, c, d)
         best = None
@@ -1008,7 +1057,11 @@ class PolePlan:
 
     @cached_property
     def four_poles(self):
-        """{(a, b, c, d): v_abcd} for all C(n, 4) quadruples (5.4)."""
+        """{(a, b, c, d): v_abcd} for all C(n, 4) quadruples (5.4).
+
+        >>> len(PolePlan.from_states([1j, 1, 2j, -1], [1j, 0, 1, 2]).four_poles)   # C(5, 4)
+        5
+        """
         return {key: self.four_pole(*key) for key in itertools.combinations(range(self.n), 4)}
 
     # -- target lines ----------------------------------------------------------------
@@ -1017,6 +1070,11 @@ class PolePlan:
 
         Its direction is the common path tangent at the four-pole: any nonzero
         relative velocity ``(c_x - c_y)(v - p_xy)`` there (the largest is used).
+
+        >>> plan = PolePlan.from_states([1j, 1, 2 + 1j], [1j, 0, 1])
+        >>> line = plan.target_line(0, 1, 2, 3)
+        >>> max(line.distance(s) for s in line.target_points.values()) < 1e-12
+        True
         """
         key = self._key(a, b, c, d)
         v = self.four_poles[key]
@@ -1040,11 +1098,19 @@ class PolePlan:
 
     @cached_property
     def target_lines(self):
-        """{(a, b, c, d): TargetLine} for all C(n, 4) quadruples (Satz 2)."""
+        """{(a, b, c, d): TargetLine} for all C(n, 4) quadruples (Satz 2).
+
+        >>> len(PolePlan.from_states([1j, 1, 2j, -1], [1j, 0, 1, 2]).target_lines)
+        5
+        """
         return {key: self.target_line(*key) for key in itertools.combinations(range(self.n), 4)}
 
     def check(self):
-        """Same as :func:`check_plan(self) <check_plan>`."""
+        """Same as :func:`check_plan(self) <check_plan>` (Satz 1 and Satz 2).
+
+        >>> PolePlan.from_states([1j, 1, 2j], [1j, 0, 1]).check().ok()
+        True
+        """
         return check_plan(self)
 
     def __repr__(self):
@@ -1068,7 +1134,11 @@ class PlanCheck:
     skipped: list
 
     def ok(self, tol=1e-9):
-        """``max_violation <= tol``."""
+        """``max_violation <= tol``.
+
+        >>> PlanCheck(1e-12, "x", {"x": 1e-12}, []).ok()
+        True
+        """
         return self.max_violation <= tol
 
     def __str__(self):
