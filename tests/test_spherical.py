@@ -50,3 +50,34 @@ def test_axodes_bad_input():
         axodes(rm.motions.twin_crank(), (-1, 1))
     with pytest.raises(ValueError, match="class 1"):
         axodes(rm.motions.spherical(k=1), (-1, 1))
+
+
+def _ratio_points(x, ts):
+    X = np.array([[float(p(float(t))) for p in x] for t in ts])
+    return X[:, 1:] / X[:, :1]
+
+
+@pytest.mark.parametrize("c1, c2", [([1, 2, 0, 1], [0, -1, 3]), ([0, 1], [2, 0, 1]),
+                                    ([3, -1, 2, 0, 1], [1, 1])])
+def test_folgerung9_curve_on_sphere_is_a_trajectory(c1, c2):
+    """Inverse stereographic image of a plane polynomial curve of degree k: a rational
+    curve of degree 2k on the unit sphere; Folgerung 9 gives a spherical motion of order 2k
+    with this trajectory."""
+    from RationalMotion.algebra.polynomial import Poly
+    from RationalMotion.spherical import motion_from_spherical_curve
+    c1, c2 = Poly(c1), Poly(c2)
+    k = max(c1.degree, c2.degree)
+    n = c1 * c1 + c2 * c2
+    x = [n + 1, c1 * 2, c2 * 2, n - 1]
+    M = motion_from_spherical_curve(x)
+    assert (M.order, M.klass) == (2 * k, k)
+    assert np.allclose(M.fixed_point(), 0)
+    ts = np.linspace(-3, 3, 13)
+    ref = _ratio_points(x, ts)
+    assert np.allclose(M.apply(np.tile([0, 0, 1.0], (13, 1)), ts), ref, atol=1e-12)
+
+
+def test_folgerung9_rejects_curves_off_the_sphere():
+    from RationalMotion.spherical import motion_from_spherical_curve
+    with pytest.raises(ValueError, match="not on the unit sphere"):
+        motion_from_spherical_curve([[1, 0, 1], [0, 1], [1], [0]])
