@@ -182,13 +182,23 @@ class Motion:
         if not np.all(np.isfinite(P)):
             raise ValueError("apply: points contain NaN or inf")
         P2 = P.reshape(-1, 3)
-        B = self.matrix(t)
-        if B.ndim == 3 and len(B) != len(P2) and len(P2) != 1:
-            raise ValueError(f"apply: {len(B)} parameter values for {len(P2)} points; give "
+        ta = np.asarray(t, dtype=float)
+        if not np.all(np.isfinite(ta)):
+            raise ValueError("apply: t contains NaN or inf")
+        if ta.ndim > 1:
+            raise ValueError(f"apply: t must be a scalar or a 1-D array, got shape {ta.shape}")
+        if ta.ndim == 1 and len(ta) != len(P2) and len(P2) != 1:
+            raise ValueError(f"apply: {len(ta)} parameter values for {len(P2)} points; give "
                              "one t or one t per point")
-        H = B[..., :, 0] + np.einsum("...ij,...j->...i", B[..., :, 1:], P2)
-        X = H[..., 1:] / H[..., :1]
-        if single and B.ndim == 2:
+        # Horner's rule on the homogeneous images: H = sum_n t^n C_n (1, p)
+        ph = np.column_stack([np.ones(len(P2)), P2])
+        C = self._coefficient_array()
+        tt = ta[:, None] if ta.ndim == 1 else ta
+        H = ph @ C[-1].T
+        for c in C[-2::-1]:
+            H = H * tt + ph @ c.T
+        X = H[:, 1:] / H[:, :1]
+        if single and ta.ndim == 0:
             return X[0]
         return X
 
