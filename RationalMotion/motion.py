@@ -202,6 +202,22 @@ class Motion:
             return X[0]
         return X
 
+    def apply_grid(self, points, t):
+        """All points at all parameters: (len(t), N, 3), the sampled trajectories.
+
+        >>> import RationalMotion as rm
+        >>> rm.motions.darboux().apply_grid([[0, 0, 0], [1, 0, 0]], [0, 0.5, 1]).shape
+        (3, 2, 3)
+        """
+        P = np.asarray(points, dtype=float)
+        if P.ndim != 2 or P.shape[1] != 3:
+            raise ValueError(f"apply_grid: points must have shape (N, 3), got {P.shape}")
+        if not np.all(np.isfinite(P)):
+            raise ValueError("apply_grid: points contain NaN or inf")
+        B = self.matrix(np.atleast_1d(np.asarray(t, dtype=float)))        # (T, 4, 4)
+        H = B[:, None, :, 0] + np.einsum("tij,nj->tni", B[:, :, 1:], P)
+        return H[..., 1:] / H[..., :1]
+
     def pose(self, t):
         """``(R, tr)`` with ``x -> R x + tr``: the rotation ``U/xi`` and the translation.
 

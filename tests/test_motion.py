@@ -61,6 +61,17 @@ def test_generic_has_exact_order_and_class(mks):
         assert np.allclose(img, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
 
 
+def test_apply_grid_matches_pairs():
+    M = rm.motions.generic(5, 2, seed=2)
+    pts = RNG.normal(size=(4, 3))
+    ts = np.linspace(-1, 1, 6)
+    G = M.apply_grid(pts, ts)
+    assert G.shape == (6, 4, 3)
+    for i, t in enumerate(ts):
+        assert np.allclose(G[i], M.apply(pts, float(t)))
+        assert np.allclose(G[i], M.apply(pts, np.full(4, t)))
+
+
 def test_matrix_is_rotation_numerically():
     M = rm.motions.generic(9, 3, seed=5)
     ts = np.linspace(-3, 3, 50)
