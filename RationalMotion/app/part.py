@@ -35,11 +35,12 @@ import FreeCAD
 import Part
 
 from ..nurbs import NurbsCurve, NurbsSurface, knots_with_multiplicities
+from ..sweep import StraightProfileWarning
 
 __all__ = ["to_face", "to_edge", "to_bspline_surface", "to_bspline_curve", "to_shape",
            "profile_from_shape", "surface_from_face", "surfaces_from_shape",
            "curve_from_edge", "sweep_shape", "write_step", "read_step",
-           "Profile", "InexactConversionWarning", "StraightProfileWarning"]
+           "Profile", "InexactConversionWarning"]
 
 # a converted edge counts as exact when it deviates from the original geometry by less
 # than this fraction of the profile size (exact conversions give ~1e-16, OCC's
@@ -49,10 +50,6 @@ EXACT_RTOL = 1e-10
 
 class InexactConversionWarning(UserWarning):
     """An edge could only be approximated by a B-spline (e.g. an offset curve)."""
-
-
-class StraightProfileWarning(UserWarning):
-    """The profile is a straight line; Folgerung 8 (seed 000) excludes this case."""
 
 
 def _vec(p):
@@ -133,13 +130,17 @@ def _bbox_size(shape):
 
 
 def _sew(faces, tol):
-    comp = Part.Compound(faces)
-    sewn = comp.copy()
+    """Sew ``faces`` (BRepBuilderAPI_Sewing); returns the list of shells."""
+    sewn = Part.Compound(faces).copy()
     try:
         sewn.sewShape(tol)
     except TypeError:                    # older signature without a tolerance
         sewn.sewShape()
-    return sewn
+    if sewn.Shells:
+        return sewn.Shells
+    # sewing a single face (a full=True sweep of one edge) returns that face with its
+    # seams merged, not a shell
+    return [Part.Shell(sewn.Faces)] if sewn.Faces else []
 
 
 def _iso_wire(faces, u, size):
@@ -185,11 +186,8 @@ def to_shape(surfaces, mode="faces", tolerance=None):
     size = _bbox_size(Part.Compound(faces))
     tol = tolerance if tolerance is not None else max(1e-7, 1e-9 * size)
     if mode == "shell":
-        sewn = _sew(faces, tol)
-        shells = sewn.Shells
-        if len(shells) == 1 and len(shells[0].Faces) == len(faces):
-            return shells[0]
-        return sewn
+        shells = _sew(faces, tol)
+        return shells[0] if len(shells) == 1 else Part.Compound(shells)
     # solid
     caps = []
     if not _closed_in_u(faces, size):
@@ -214,8 +212,7 @@ def to_shape(surfaces, mode="faces", tolerance=None):
                 raise ValueError(f"to_shape(mode='solid'): the cap at t={u} is not a valid "
                                  "planar face (self-intersecting profile?); use mode='shell'")
             caps.append(cap)
-    sewn = _sew(faces + caps, tol)
-    shells = sewn.Shells
+    shells = _sew(faces + caps, tol)
     if len(shells) != 1 or not shells[0].isClosed():
         raise ValueError(f"to_shape(mode='solid'): sewing gave {len(shells)} shell(s), "
                          f"closed: {[s.isClosed() for s in shells]}; the surface has free "
@@ -261,12 +258,15 @@ def surface_from_face(face) -> NurbsSurface:
         raise ValueError(f"surface_from_face: the face carries a {s.TypeId}, not a "
                          "B-spline surface")
     if s.isUPeriodic() or s.isVPeriodic():
+        # to_face never makes periodic surfaces, but OCC's STEP reader turns closed ones
+        # periodic: clamp them back over the same parameter rectangle
+        u0, u1, v0, v1 = s.bounds()
         s = s.copy()
-        # periodic surfaces never come out of to_face; clamp if one is read from a file
         if s.isUPeriodic():
             s.setUNotPeriodic()
         if s.isVPeriodic():
             s.setVNotPeriodic()
+        s.segment(u0, u1, v0, v1)
     poles = np.array([[(p.x, p.y, p.z) for p in row] for row in s.getPoles()])
     return NurbsSurface(s.UDegree, s.VDegree,
                         _full_knots(s.getUKnots(), s.getUMultiplicities()),
@@ -304,22 +304,35 @@ class Profile(list):
 
 
 def _resolve_shape(obj):
-    """(shape in global coordinates, label) from a Part shape or a document object."""
+    """(shape in global coordinates, label, what the object holds) for a shape or object."""
     if isinstance(obj, Part.Shape):
-        return obj, "shape"
+        return obj, "the shape", ""
     shape = getattr(obj, "Shape", None)
     if not isinstance(shape, Part.Shape):
         raise ValueError(f"profile_from_shape: {obj!r} is neither a Part shape nor an object "
                          "with a Shape; pass a sketch, a Part object or its Shape")
-    label = getattr(obj, "Label", getattr(obj, "Name", "object"))
+    label = f"'{getattr(obj, 'Label', getattr(obj, 'Name', 'object'))}'"
+    holds = ""
+    geometry = getattr(obj, "Geometry", None)         # a sketch: say what it contains
+    if geometry is not None:
+        kinds = [type(g).__name__ for g in geometry]
+        npts = kinds.count("Point")
+        try:
+            nconstr = sum(1 for i in range(len(kinds)) if obj.getConstruction(i))
+        except Exception:
+            nconstr = 0
+        holds = (f" ({len(kinds)} geometry element(s): {npts} point(s), "
+                 f"{nconstr} construction element(s))")
+        if kinds and npts == len(kinds):
+            holds = f" (only {npts} point(s): points are not curves)"
     shape = shape.copy()
     # obj.Shape is placed in its container (e.g. a Body); getGlobalPlacement adds the
     # containers.  Shape.Placement may differ from obj.Placement, so only the container
     # part is taken from the object.
-    if hasattr(obj, "getGlobalPlacement") and hasattr(obj, "Placement"):
+    if not shape.isNull() and hasattr(obj, "getGlobalPlacement") and hasattr(obj, "Placement"):
         container = obj.getGlobalPlacement().multiply(obj.Placement.inverse())
         shape.Placement = container.multiply(shape.Placement)
-    return shape, label
+    return shape, label, holds
 
 
 def _reverse_curve(c: NurbsCurve) -> NurbsCurve:
@@ -393,8 +406,9 @@ def _edge_deviation(edge, curve: NurbsCurve, size):
                        max((p0 - e1).Length, (p1 - e0).Length)))
     # the samples must cover the edge, not another part of its base curve
     mid = edge.valueAt(0.5 * (ea + eb))
-    near = min((_vec(p) - mid).Length for p in curve.evaluate(np.linspace(a, b, 401)))
-    if near > (b - a) and near > 1e-6 * size:
+    dense = curve.evaluate(np.linspace(a, b, 401))
+    near = float(np.min(np.linalg.norm(dense - np.array([mid.x, mid.y, mid.z]), axis=1)))
+    if near > edge.Length / 200 + 1e-9 * size:     # far beyond the sample spacing
         dev = max(dev, near)
     return dev
 
@@ -463,18 +477,18 @@ def profile_from_shape(shape, strict=False) -> Profile:
     Raises ValueError for an empty shape, a shape without edges (points only)
     and degenerate edges, saying how to fix the sketch.
     """
-    shp, label = _resolve_shape(shape)
-    if shp.isNull():
-        raise ValueError(f"profile_from_shape: {label} is empty (null shape); draw the "
-                         "profile (lines, arcs, circles, conics, B-splines) and recompute")
-    if not shp.Edges:
-        nv = len(shp.Vertexes)
+    shp, label, holds = _resolve_shape(shape)
+    if shp.isNull() or not shp.Edges:
+        nv = 0 if shp.isNull() else len(shp.Vertexes)
+        what = "is empty" if shp.isNull() and (not holds or holds.startswith(" (0 ")) \
+            else "has no edges"
+        if holds.startswith(" (0 "):
+            holds = " (no geometry)"
         if nv:
-            raise ValueError(f"profile_from_shape: {label} has {nv} point(s) but no edges; a "
-                             "profile needs curves - draw lines, arcs, circles or B-splines "
-                             "(construction geometry does not count)")
-        raise ValueError(f"profile_from_shape: {label} has no edges; draw the profile and "
-                         "recompute")
+            holds = holds or f" (only {nv} vertex/vertices)"
+        raise ValueError(f"profile_from_shape: {label} {what}{holds}; a profile needs "
+                         "curves: draw lines, arcs, circles, conics or B-splines (not as "
+                         "construction geometry) and recompute")
     size = _bbox_size(shp)
     if size <= 1e-300:
         raise ValueError(f"profile_from_shape: {label} has zero extent (all edges "
@@ -499,24 +513,13 @@ def profile_from_shape(shape, strict=False) -> Profile:
     return prof
 
 
-def is_straight(curves, rtol=1e-12):
-    """True when all profile poles lie on one straight line (then so does the profile)."""
-    P = np.concatenate([np.asarray(c.poles, dtype=float) for c in curves])
-    c0 = P.mean(axis=0)
-    size = max(np.ptp(P, axis=0).max(), 1e-300)
-    sv = np.linalg.svd(P - c0, compute_uv=False)
-    return len(sv) < 2 or sv[1] <= rtol * size * math.sqrt(len(P))
-
-
 def sweep_shape(motion, profile, t_range=None, full=False, mode="faces", strict=False):
     """Bewegfläche of a sketch/shape/curves under ``motion`` as a Part shape (one step).
 
     ``profile``: a document object, ``Part.Shape``, NurbsCurve or list of them.
     Uses ``RationalMotion.sweep`` (exact, MATH.md §2) and :func:`to_shape`.  A
-    straight-line profile still sweeps, with a :class:`StraightProfileWarning`:
-    Folgerung 8 (seed 000) characterizes the surfaces of non-straight profiles
-    only (a line's Bewegfläche is a ruled surface whose t-lines are not
-    determined by the line alone).
+    straight-line profile still sweeps, with the sweep's StraightProfileWarning
+    (Folgerung 8, seed 000, excludes lines), echoed to the FreeCAD console.
     """
     import RationalMotion as rm
     if isinstance(profile, NurbsCurve):
@@ -526,14 +529,30 @@ def sweep_shape(motion, profile, t_range=None, full=False, mode="faces", strict=
         curves = list(profile)
     else:
         curves = list(profile_from_shape(profile, strict=strict))
-    if is_straight(curves):
-        msg = ("the profile is a straight line: it sweeps a ruled surface, but Folgerung 8 "
-               "(seed 000) excludes lines - another motion can give the same surface")
-        warnings.warn(msg, StraightProfileWarning, stacklevel=2)
-        _console_warning(msg)
     kw = {"full": True} if full else {"t_range": t_range}
-    surfaces = rm.sweep(motion, curves, **kw)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        surfaces = rm.sweep(motion, curves, **kw)
+    # rm.sweep warns per straight curve; Folgerung 8 concerns the whole profile, so a
+    # polygon's straight edges are no reason to warn
+    straight = _is_straight_profile(curves)
+    seen = set()
+    for w in caught:
+        if issubclass(w.category, StraightProfileWarning) and not straight:
+            continue
+        if str(w.message) not in seen:
+            seen.add(str(w.message))
+            warnings.warn(w.message, w.category, stacklevel=2)
+            _console_warning(str(w.message))
     return to_shape(surfaces, mode=mode)
+
+
+def _is_straight_profile(curves):
+    """All poles of all curves on one line (then the whole profile is a line segment)."""
+    pts = np.concatenate([c.poles for c in curves])
+    pts = pts - pts.mean(axis=0)
+    sv = np.linalg.svd(pts, compute_uv=False)
+    return len(sv) < 2 or sv[1] <= 1e-12 * max(sv[0], 1e-300)
 
 
 # ---------------------------------------------------------------------------

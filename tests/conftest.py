@@ -1,0 +1,15 @@
+"""pytest set-up for the pure core.
+
+Plain ``pytest tests`` runs the core suite only: the FreeCAD (``tests/freecad``),
+GUI (``tests/gui``) and OCP/cadquery (``tests/ocp``) suites need their own
+interpreters and are run by ``make test`` (see the Makefile).  Naming such a
+directory explicitly still runs it (``.venv-cq/bin/python -m pytest tests/ocp``).
+"""
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+if ROOT not in sys.path:            # `import RationalMotion` from any working directory
+    sys.path.insert(0, ROOT)
+
+collect_ignore = ["freecad", "gui", "ocp"]
