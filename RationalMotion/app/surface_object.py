@@ -1,0 +1,158 @@
+"""The MotionSurface document object (Part::FeaturePython): a Bewegfläche.
+
+Bewegfläche (motion surface, seed 000 §5, Folgerung 8): the exact NURBS surface
+``x(t, v) = F . B(t) . F^-1 . p(v)`` swept by the profile edges ``p`` under the
+linked Motion (``F`` its fixed frame).  One face per profile edge (and per
+t-piece where the weights had to be split), joined as faces, a shell or a solid.
+
+It recomputes whenever the profile (a sketch, any object with edges, or
+selected edges), the motion or one of its coefficients changes: both are links.
+A failed recompute keeps the previous shape and says why in ``Status``.
+"""
+import time
+import warnings
+
+import FreeCAD
+
+import RationalMotion as rm
+from .common import (ProxyBase, add_property, set_status, preferences, link_sub_items,
+                     linked_shape, transform_curve, transform_surface, flatten, progress,
+                     STATUS_OK)
+from .motion_object import core_motion, frame
+
+MODES = ["faces", "shell", "solid"]
+
+
+def profile_curves(profile_links):
+    """Exact NurbsCurves (world coordinates) of a PropertyLinkSubList value."""
+    from . import part
+    items = link_sub_items(profile_links)
+    if not items:
+        raise ValueError("no profile; link a sketch, a wire or edges in Profile")
+    curves = []
+    for obj, subs in items:
+        if obj is None:
+            raise ValueError("a profile link points to a deleted object; select the profile "
+                             "again")
+        shape = linked_shape(obj, subs)
+        try:
+            curves += list(part.profile_from_shape(shape))
+        except ValueError as e:
+            raise ValueError(f"profile '{obj.Label}': {e}") from None
+    return curves
+
+
+def sweep_surfaces(motion_obj, curves, t_range=None, whole=False, step=None):
+    """The world-coordinate NurbsSurfaces of ``curves`` swept by ``motion_obj``."""
+    M = core_motion(motion_obj)
+    R, tr = frame(motion_obj)
+    Rinv, trinv = R.T, -R.T @ tr
+    out = []
+    notes = set()
+    for curve in curves:
+        local = transform_curve(curve, Rinv, trinv)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            if whole:
+                s = rm.sweep(M, local, full=True)
+            else:
+                s = rm.sweep(M, local, t_range=t_range)
+        for w in caught:
+            notes.add(str(w.message).split(":")[0])
+        out += [transform_surface(x, R, tr) for x in flatten(s)]
+        if step is not None:
+            step()
+    return out, sorted(notes)
+
+
+class MotionSurfaceProxy(ProxyBase):
+    """Proxy of the MotionSurface object (saved files name this class: never rename it)."""
+    Type = "MotionSurface"
+    last_execute_seconds = None        # transient, read by bench/bench_recompute.py
+
+    def __init__(self, obj, motion_obj=None, profile=None, t_range=None, whole=False,
+                 mode=None):
+        obj.Proxy = self
+        prefs = preferences()
+        with self.busy():
+            self.add_properties(obj)
+            if t_range is None:
+                t_range = ((motion_obj.TStart, motion_obj.TEnd) if motion_obj is not None
+                           else prefs["t_range"])
+            obj.TStart, obj.TEnd = float(t_range[0]), float(t_range[1])
+            obj.WholeMotion = bool(whole)
+            obj.Mode = mode or prefs["shape_mode"]
+            if motion_obj is not None:
+                obj.Motion = motion_obj
+            if profile is not None:
+                obj.Profile = profile
+
+    def add_properties(self, obj):
+        add_property(obj, "App::PropertyLink", "Motion", "Bewegflaeche",
+                     "The Motion that moves the profile")
+        add_property(obj, "App::PropertyLinkSubList", "Profile", "Bewegflaeche",
+                     "Profile: a sketch, any object with edges, or selected edges")
+        add_property(obj, "App::PropertyFloat", "TStart", "Bewegflaeche",
+                     "Start of the parameter range (the surface's u = t)", -1.0)
+        add_property(obj, "App::PropertyFloat", "TEnd", "Bewegflaeche",
+                     "End of the parameter range", 1.0)
+        add_property(obj, "App::PropertyBool", "WholeMotion", "Bewegflaeche",
+                     "Sweep t over R + {inf} (a closed surface); ignores TStart/TEnd", False)
+        add_property(obj, "App::PropertyEnumeration", "Mode", "Bewegflaeche",
+                     "faces: a compound of faces; shell: sewn faces; solid: a closed "
+                     "shell made solid")
+        if list(obj.getEnumerationsOfProperty("Mode") or []) != MODES:
+            obj.Mode = MODES
+        add_property(obj, "App::PropertyString", "Info", "Result",
+                     "Degrees and pole counts of the last surface", "", read_only=True,
+                     output=True)
+        add_property(obj, "App::PropertyString", "Status", "Result",
+                     "OK, or why the surface could not be built", STATUS_OK,
+                     read_only=True, output=True)
+
+    def onChanged(self, obj, prop):
+        pass
+
+    def execute(self, obj):
+        from . import part
+        start = time.perf_counter()
+        try:
+            if obj.Motion is None:
+                raise ValueError("no Motion linked; set the Motion property")
+            if not obj.WholeMotion and not obj.TStart < obj.TEnd:
+                raise ValueError(f"TStart={obj.TStart} must be smaller than TEnd={obj.TEnd}")
+            core_motion(obj.Motion)     # a bad motion is named before the profile
+            curves = profile_curves(obj.Profile)
+            with progress(f"Bewegfläche {obj.Label}", len(curves)) as step:
+                surfaces, notes = sweep_surfaces(obj.Motion, curves, (obj.TStart, obj.TEnd),
+                                                 obj.WholeMotion, step)
+            shape = part.to_shape(surfaces, mode=obj.Mode)
+            if shape.isNull():
+                raise ValueError("the sweep gave an empty shape")
+            if not shape.isValid():
+                raise ValueError("OCC reports the swept shape as invalid (check the profile "
+                                 "for tiny or overlapping edges)")
+        except Exception as e:          # no exception may escape a recompute
+            kept = "; keeping the previous shape" if not obj.Shape.isNull() else ""
+            set_status(obj, f"Invalid: {e}{kept}", error=True)
+            return
+        pl = obj.Placement
+        obj.Shape = shape
+        obj.Placement = pl
+        degs = sorted({(s.degree_u, s.degree_v) for s in surfaces})
+        poles = sum(s.pole_count for s in surfaces)
+        info = (f"{len(surfaces)} patch(es), bidegree {', '.join(map(str, degs))}, "
+                f"{poles} poles")
+        if notes:
+            info += "; note: " + "; ".join(notes)
+        with self.busy():
+            if obj.Info != info:
+                obj.Info = info
+        set_status(obj, STATUS_OK)
+        self.last_execute_seconds = time.perf_counter() - start
+
+    # -- console helpers -------------------------------------------------------------
+    def surfaces(self, obj):
+        """The pure-core NurbsSurfaces (world coordinates) of the current inputs."""
+        curves = profile_curves(obj.Profile)
+        return sweep_surfaces(obj.Motion, curves, (obj.TStart, obj.TEnd), obj.WholeMotion)[0]
