@@ -1,0 +1,109 @@
+"""Axodes of a spherical motion: the command, its task panel, the view provider.
+
+The fixed and moving axodes are rational cones of bidegree (1, 2k - 2)
+(seed 000 §6); the moving one is shown at the motion's preview time.
+"""
+import FreeCAD
+import FreeCADGui
+
+from RationalMotion.app import make
+from RationalMotion.app.common import STATUS_OK, preferences
+from RationalMotion.app.axodes_object import WHICH
+from . import common
+
+
+class ViewProviderAxodes(common.ViewProviderBase):
+    """View provider of the Axodes (saved files name this class)."""
+    icon = "RationalMotion_Axodes"
+
+
+make.VIEW_PROVIDERS["Axodes"] = ViewProviderAxodes
+
+
+def spherical_problem(motion):
+    """None if axodes can be built for this Motion object, else the reason."""
+    try:
+        info = motion.Proxy.classify(motion)
+    except ValueError as e:
+        return f"'{motion.Label}' is invalid: {e}"
+    if not info.get("spherical"):
+        return (f"'{motion.Label}' is not spherical (no fixed point); axodes as cones exist "
+                "for spherical motions only - choose the family 'spherical' or 'twin_crank'")
+    if info["klass"] < 2:
+        return (f"'{motion.Label}' has class k = {info['klass']}: a rotation about a fixed axis, "
+                "whose axodes are a line; use class k >= 2")
+    return None
+
+
+class AxodesPanel(common.TaskPanel):
+    ui_file = "axodes.ui"
+    transaction_name = "Create axodes"
+
+    def __init__(self, motion=None, doc=None):
+        super().__init__(doc)
+        self.created = None
+        f = self.form
+        motions = common.fill_motion_combo(f.motionCombo, self.doc, motion)
+        first = motion or (motions[0] if motions else None)
+        if first is not None:
+            f.tStartSpin.setValue(first.TStart)
+            f.tEndSpin.setValue(first.TEnd)
+        f.lengthSpin.setValue(2 * preferences()["preview_scale"])
+        f.motionCombo.currentIndexChanged.connect(self.refresh)
+        self.refresh()
+
+    @common.guarded("Axodes")
+    def refresh(self, *_):
+        m = common.combo_motion(self.form.motionCombo, self.doc)
+        problem = spherical_problem(m) if m is not None else "no motion"
+        self.form.infoLabel.setText(problem or "spherical: the axodes are two rolling cones")
+        self.form.infoLabel.setStyleSheet("color: #c00000" if problem else "")
+
+    def do_accept(self):
+        f = self.form
+        motion = common.combo_motion(f.motionCombo, self.doc)
+        problem = spherical_problem(motion) if motion is not None else \
+            "no motion chosen; create a spherical one with 'New rational motion'"
+        if problem:
+            common.message(problem, "warning")
+            return False
+        t_range = (f.tStartSpin.value(), f.tEndSpin.value())
+        if not t_range[0] < t_range[1]:
+            common.message(f"the range needs t from < t to (got {t_range}); fix it", "warning")
+            return False
+        self.open_transaction()
+        ax = make.make_axodes(self.doc, motion, t_range=t_range, length=f.lengthSpin.value(),
+                              which=WHICH[f.whichCombo.currentIndex()])
+        self.created = ax
+        if ax.Status != STATUS_OK:
+            common.message(f"{ax.Label}: {ax.Status}", "warning")
+        return True
+
+
+class CommandAxodes:
+    def GetResources(self):
+        return {"Pixmap": common.icon_path("RationalMotion_Axodes"),
+                "MenuText": "Axodes",
+                "ToolTip": "The fixed and moving axodes (rolling cones) of a spherical motion"}
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None
+
+    @common.guarded("Axodes")
+    def Activated(self):
+        doc = FreeCAD.ActiveDocument
+        motions, _ = common.split_selection()
+        candidates = motions or common.motions_in(doc)
+        if not candidates:
+            common.message("there is no motion; create a spherical one with 'New rational "
+                           "motion' (family 'spherical')", "warning")
+            return
+        if motions:
+            problem = spherical_problem(motions[0])
+            if problem:
+                common.message(problem, "warning")
+                return
+        common.show_panel(AxodesPanel(motions[0] if motions else None, doc))
+
+
+FreeCADGui.addCommand("RationalMotion_Axodes", CommandAxodes())

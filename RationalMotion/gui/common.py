@@ -1,0 +1,236 @@
+"""Shared GUI helpers: icons, the one .ui loader, messages, selection, task panels.
+
+Every tool module (command + task panel + view provider) builds on these, so a
+tool reads top to bottom without repeating the FreeCAD plumbing.
+"""
+import os
+import traceback
+
+import FreeCAD
+import FreeCADGui
+from PySide import QtCore, QtGui
+
+from RationalMotion.app.common import is_motion, proxy_type, STATUS_OK
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+ICON_DIR = os.path.join(ROOT, "icons")
+UI_DIR = os.path.join(ROOT, "resources", "ui")
+
+# Tests switch modal dialogs off (messages still reach the Report view and MESSAGES).
+DIALOGS = True
+MESSAGES = []           # (level, text) of every message shown to the user
+ACTIVE = {"panel": None}   # the task panel on screen, for macros and tests
+
+
+def icon_path(name):
+    """Absolute path of ``icons/<name>`` (name with or without .svg)."""
+    if not name.endswith(".svg"):
+        name += ".svg"
+    return os.path.join(ICON_DIR, name)
+
+
+def load_ui(name):
+    """The widget of ``resources/ui/<name>`` (the only place that loads .ui files)."""
+    path = os.path.join(UI_DIR, name if name.endswith(".ui") else name + ".ui")
+    return FreeCADGui.PySideUic.loadUi(path)
+
+
+def message(text, level="error", title="Rational Motion"):
+    """Tell the user: the Report view always, a dialog unless DIALOGS is off."""
+    MESSAGES.append((level, text))
+    line = f"Rational Motion: {text}\n"
+    {"error": FreeCAD.Console.PrintError, "warning": FreeCAD.Console.PrintWarning}.get(
+        level, FreeCAD.Console.PrintMessage)(line)
+    if DIALOGS and FreeCAD.GuiUp:
+        box = {"error": QtGui.QMessageBox.critical,
+               "warning": QtGui.QMessageBox.warning}.get(level, QtGui.QMessageBox.information)
+        box(FreeCADGui.getMainWindow(), title, text)
+
+
+def report_unexpected(where):
+    """A bug must not escape into FreeCAD: log the traceback and tell the user."""
+    FreeCAD.Console.PrintLog(traceback.format_exc())
+    import sys
+    exc = sys.exc_info()[1]
+    message(f"{where} failed: {exc}", "error")
+
+
+def guarded(where):
+    """Decorator: exceptions become a message, never a traceback in FreeCAD."""
+    def wrap(fn):
+        def inner(*args, **kwargs):
+            try:
+                return fn(*args, **kwargs)
+            except Exception:
+                report_unexpected(where)
+                return None
+        inner.__name__ = fn.__name__
+        inner.__doc__ = fn.__doc__
+        return inner
+    return wrap
+
+
+# ---------------------------------------------------------------------------
+# selection
+def motions_in(doc):
+    return [o for o in (doc.Objects if doc else []) if is_motion(o)]
+
+
+def split_selection():
+    """(motions, others): selected Motion objects and the other SelectionEx entries."""
+    motions, others = [], []
+    for sel in FreeCADGui.Selection.getSelectionEx():
+        if is_motion(sel.Object):
+            motions.append(sel.Object)
+        else:
+            others.append(sel)
+    return motions, others
+
+
+def fill_motion_combo(combo, doc, preferred=None):
+    """Fill a QComboBox with the document's motions (labels), preferred one first."""
+    combo.clear()
+    motions = motions_in(doc)
+    if preferred in motions:
+        motions.remove(preferred)
+        motions.insert(0, preferred)
+    for m in motions:
+        combo.addItem(QtGui.QIcon(icon_path("RationalMotion_NewMotion")), m.Label, m.Name)
+    return motions
+
+
+def combo_motion(combo, doc):
+    name = combo.itemData(combo.currentIndex()) if combo.count() else None
+    return doc.getObject(name) if name else None
+
+
+def t_from_slider(value, t0, t1, steps=1000):
+    return t0 + (t1 - t0) * value / float(steps)
+
+
+def slider_from_t(t, t0, t1, steps=1000):
+    if t1 <= t0:
+        return 0
+    return int(round(max(0.0, min(1.0, (t - t0) / (t1 - t0))) * steps))
+
+
+# ---------------------------------------------------------------------------
+# task panels
+class TaskPanel:
+    """A task panel owning one undo transaction: OK commits it, Cancel aborts it."""
+    ui_file = None
+    transaction_name = "Rational Motion"
+
+    def __init__(self, doc=None):
+        self.doc = doc or FreeCAD.ActiveDocument
+        self.form = load_ui(self.ui_file)
+        self._open = False
+
+    def open_transaction(self):
+        if self.doc is not None and not self._open:
+            self.doc.openTransaction(self.transaction_name)
+            self._open = True
+
+    def commit(self):
+        if self._open:
+            self.doc.commitTransaction()
+            self._open = False
+
+    def abort(self):
+        if self._open:
+            self.doc.abortTransaction()
+            self._open = False
+
+    def getStandardButtons(self):
+        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+
+    def close(self):
+        ACTIVE["panel"] = None
+        FreeCADGui.Control.closeDialog()
+
+    # subclasses implement do_accept() -> bool (False keeps the panel open)
+    def do_accept(self):
+        return True
+
+    def do_reject(self):
+        pass
+
+    def accept(self):
+        try:
+            ok = self.do_accept()
+        except Exception:
+            report_unexpected(self.transaction_name)
+            ok = False
+        if ok is False:
+            return False
+        self.commit()
+        self.close()
+        if self.doc is not None:
+            self.doc.recompute()
+        return True
+
+    def reject(self):
+        try:
+            self.do_reject()
+        except Exception:
+            report_unexpected(self.transaction_name)
+        self.abort()
+        self.close()
+        if self.doc is not None:
+            self.doc.recompute()
+        return True
+
+
+def show_panel(panel):
+    """Show a task panel (closing any other one first)."""
+    if FreeCADGui.Control.activeDialog():
+        FreeCADGui.Control.closeDialog()
+    ACTIVE["panel"] = panel
+    FreeCADGui.Control.showDialog(panel)
+    return panel
+
+
+# ---------------------------------------------------------------------------
+# view providers
+class ViewProviderBase:
+    """Common view provider: icon, double-click editing hook, trivial persistence."""
+    icon = "RationalMotion"
+
+    def __init__(self, vobj):
+        vobj.Proxy = self
+        self.Object = vobj.Object
+
+    def attach(self, vobj):
+        self.Object = vobj.Object
+        self.ViewObject = vobj
+
+    def getIcon(self):
+        return icon_path(self.icon)
+
+    def updateData(self, obj, prop):
+        pass
+
+    def onChanged(self, vobj, prop):
+        pass
+
+    def dumps(self):
+        return None
+
+    def loads(self, state):
+        return None
+
+    def __getstate__(self):
+        return None
+
+    def __setstate__(self, state):
+        return None
+
+
+def status_of(obj):
+    return getattr(obj, "Status", STATUS_OK)
+
+
+def is_shape_source(obj):
+    """Objects that can serve as profile: anything with a non-empty shape with edges."""
+    shape = getattr(obj, "Shape", None)
+    return shape is not None and not shape.isNull() and proxy_type(obj) != "Motion"

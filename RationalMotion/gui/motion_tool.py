@@ -1,0 +1,335 @@
+"""New rational motion: the command, its task panel and the Motion view provider.
+
+The panel creates the Motion at once (inside one undo transaction) so the
+preview draws in the 3D view while the user chooses order m, class k and a
+family (or "generic"), and edits the coefficients; the classification (true m
+and k after normalization, seed 000 Satz 6/7) is shown live.  OK commits,
+Cancel removes the object.  Double-clicking a Motion opens the same panel.
+"""
+import numpy as np
+
+import FreeCAD
+import FreeCADGui
+from PySide import QtCore, QtGui
+
+from RationalMotion.app import make
+from RationalMotion.app.common import preferences, STATUS_OK
+from RationalMotion.app.motion_object import (COEFFICIENT_PROPERTIES, CUSTOM, GENERIC,
+                                              family_names, family_order_class,
+                                              motion_from_texts, describe, core_motion)
+from . import common
+
+EDITS = ("d0Edit", "d1Edit", "d2Edit", "d3Edit", "v0Edit", "v1Edit", "v2Edit", "v3Edit")
+PREVIEW_PROPS = set(COEFFICIENT_PROPERTIES) | {"Time", "TStart", "TEnd", "FixedFrame",
+                                              "PreviewScale", "Status"}
+
+
+def preview_polylines(obj, samples):
+    """World polylines of the preview: ([frame axes at Time], [trajectories]).
+
+    Trajectories of the moving frame's origin and axis tips over [TStart, TEnd];
+    points at infinity (roots of v0* in the range) break a polyline.
+    """
+    M = core_motion(obj)
+    from RationalMotion.app.motion_object import frame
+    R, tr = frame(obj)
+    s = float(obj.PreviewScale.Value) or 10.0
+    local_pts = np.array([[0, 0, 0], [s, 0, 0], [0, s, 0], [0, 0, s]], dtype=float)
+
+    def world(P):
+        return P @ R.T + tr
+
+    ts = np.linspace(obj.TStart, obj.TEnd, samples)
+    trajectories = []
+    for p in local_pts:
+        with np.errstate(all="ignore"):
+            X = world(M.apply(np.repeat(p[None], len(ts), axis=0), ts))
+        good = np.all(np.isfinite(X), axis=1) & (np.abs(X).max(axis=1) < 1e9)
+        run = []
+        for ok, x in zip(good, X):
+            if ok:
+                run.append(x)
+            elif run:
+                trajectories.append(np.array(run))
+                run = []
+        if len(run) > 1:
+            trajectories.append(np.array(run))
+    Rt, tt = M.pose(float(obj.Time))
+    moved = world(local_pts @ Rt.T + tt)
+    axes = [np.array([moved[0], moved[i]]) for i in (1, 2, 3)]
+    return axes, trajectories
+
+
+class ViewProviderMotion(common.ViewProviderBase):
+    """Draws the moving frame at Time and a few trajectories (saved files name this class)."""
+    icon = "RationalMotion_NewMotion"
+    _pending = False
+
+    def attach(self, vobj):
+        from pivy import coin
+        super().attach(vobj)
+        self.root = coin.SoSeparator()
+        style = coin.SoDrawStyle()
+        style.lineWidth = 1.5
+        self.root.addChild(style)
+        self.traj_sep = coin.SoSeparator()
+        self.axes_sep = coin.SoSeparator()
+        self.root.addChild(self.traj_sep)
+        self.root.addChild(self.axes_sep)
+        vobj.addDisplayMode(self.root, "Preview")
+        self.schedule_redraw()
+
+    def getDisplayModes(self, vobj):
+        return ["Preview"]
+
+    def getDefaultDisplayMode(self):
+        return "Preview"
+
+    def setDisplayMode(self, mode):
+        return mode
+
+    def updateData(self, obj, prop):
+        if prop in PREVIEW_PROPS:
+            self.schedule_redraw()
+
+    def schedule_redraw(self):
+        # property changes come in bursts (8 coefficients): draw once afterwards
+        if not self._pending:
+            self._pending = True
+            QtCore.QTimer.singleShot(0, self.redraw)
+
+    def redraw(self):
+        from pivy import coin
+        self._pending = False
+        obj = getattr(self, "Object", None)
+        if obj is None or not hasattr(self, "root"):
+            return
+        try:
+            if obj.Document is None:
+                return
+        except Exception:       # the object was deleted
+            return
+        self.traj_sep.removeAllChildren()
+        self.axes_sep.removeAllChildren()
+        try:
+            axes, trajectories = preview_polylines(obj, preferences()["preview_samples"])
+        except Exception:       # invalid motion: no preview; the Status says why
+            return
+        self._add_lines(self.traj_sep, trajectories, (0.45, 0.45, 0.45))
+        for line, color in zip(axes, ((0.85, 0.1, 0.1), (0.1, 0.65, 0.1), (0.1, 0.3, 0.85))):
+            sep = coin.SoSeparator()
+            st = coin.SoDrawStyle()
+            st.lineWidth = 3
+            sep.addChild(st)
+            self._add_lines(sep, [line], color)
+            self.axes_sep.addChild(sep)
+
+    @staticmethod
+    def _add_lines(sep, lines, color):
+        from pivy import coin
+        lines = [ln for ln in lines if len(ln) > 1]
+        if not lines:
+            return
+        col = coin.SoBaseColor()
+        col.rgb = color
+        coords = coin.SoCoordinate3()
+        pts = np.concatenate(lines)
+        coords.point.setValues(0, len(pts), pts.tolist())
+        ls = coin.SoLineSet()
+        ls.numVertices.setValues(0, len(lines), [len(ln) for ln in lines])
+        sep.addChild(col)
+        sep.addChild(coords)
+        sep.addChild(ls)
+
+    def setEdit(self, vobj, mode=0):
+        if mode != 0:
+            return None
+        common.show_panel(MotionPanel(vobj.Object))
+        return True
+
+    def unsetEdit(self, vobj, mode=0):
+        return None
+
+    def doubleClicked(self, vobj):
+        FreeCADGui.ActiveDocument.setEdit(vobj.Object, 0)
+        return True
+
+
+make.VIEW_PROVIDERS["Motion"] = ViewProviderMotion
+
+
+class MotionPanel(common.TaskPanel):
+    """Order, class, family, coefficients, range and preview time of one Motion."""
+    ui_file = "motion.ui"
+
+    def __init__(self, obj=None, doc=None):
+        super().__init__(doc or (obj.Document if obj else None))
+        self.transaction_name = "Edit rational motion" if obj else "Create rational motion"
+        self.open_transaction()
+        if obj is None:
+            obj = make.make_motion(self.doc, "darboux")
+        self.obj = obj
+        self.created = self.transaction_name.startswith("Create")
+        f = self.form
+        self.edits = [getattr(f, n) for n in EDITS]
+        self._loading = True
+        self.load_from_object()
+        self._loading = False
+        f.orderSpin.valueChanged.connect(self.on_order_class)
+        f.classSpin.valueChanged.connect(self.on_order_class)
+        f.familyCombo.activated.connect(self.on_family)
+        for e in self.edits:
+            e.textEdited.connect(self.on_coefficients)
+        f.tStartSpin.valueChanged.connect(self.on_range)
+        f.tEndSpin.valueChanged.connect(self.on_range)
+        f.timeSlider.valueChanged.connect(self.on_time)
+        self.update_classification()
+
+    # -- widgets <-> object ------------------------------------------------------
+    def load_from_object(self):
+        f, o = self.form, self.obj
+        f.orderSpin.setValue(o.Order)
+        f.classSpin.setMaximum(max(o.Order // 2, 0))
+        f.classSpin.setValue(o.Class)
+        self.fill_families(o.Family)
+        for e, p in zip(self.edits, COEFFICIENT_PROPERTIES):
+            e.setText(getattr(o, p))
+        f.tStartSpin.setValue(o.TStart)
+        f.tEndSpin.setValue(o.TEnd)
+        f.timeSlider.setValue(common.slider_from_t(o.Time, o.TStart, o.TEnd))
+        f.timeLabel.setText(f"t = {o.Time:.4g}")
+
+    def fill_families(self, current):
+        """Families of the chosen (m, k), plus generic and custom."""
+        m, k = self.form.orderSpin.value(), self.form.classSpin.value()
+        names = [GENERIC, CUSTOM]
+        for n in family_names():
+            if n in (GENERIC, CUSTOM):
+                continue
+            try:
+                if family_order_class(n) == (m, k):
+                    names.insert(-1, n)
+            except Exception:
+                continue
+        combo = self.form.familyCombo
+        combo.blockSignals(True)
+        combo.clear()
+        combo.addItems(names)
+        combo.setCurrentIndex(names.index(current) if current in names else 0)
+        combo.blockSignals(False)
+
+    def texts(self):
+        return [e.text() for e in self.edits]
+
+    def update_classification(self):
+        lab = self.form.classificationLabel
+        try:
+            M = motion_from_texts(self.texts())
+            text = f"order m = {M.order}, class k = {M.klass}"
+            try:
+                text = describe(self.obj.Proxy.classify(self.obj)) \
+                    if self.obj.Status == STATUS_OK else text
+            except Exception:
+                pass
+            lab.setText(text)
+            lab.setStyleSheet("")
+            return True
+        except ValueError as e:
+            lab.setText(f"Invalid: {e}")
+            lab.setStyleSheet("color: #c00000")
+            return False
+
+    # -- reactions -----------------------------------------------------------------
+    @common.guarded("Changing order/class")
+    def on_order_class(self, *_):
+        if self._loading:
+            return
+        f = self.form
+        m = f.orderSpin.value()
+        f.classSpin.setMaximum(m // 2)
+        k = f.classSpin.value()
+        current = f.familyCombo.currentText()
+        self.fill_families(current)
+        family = f.familyCombo.currentText()
+        if family == CUSTOM:
+            family = GENERIC
+        self.apply_recipe(family, m, k)
+
+    @common.guarded("Changing the family")
+    def on_family(self, *_):
+        self.apply_recipe(self.form.familyCombo.currentText(), self.form.orderSpin.value(),
+                          self.form.classSpin.value())
+
+    def apply_recipe(self, family, m, k):
+        if family == CUSTOM:
+            self.obj.Proxy.set_recipe(self.obj, CUSTOM)
+            return
+        ok = self.obj.Proxy.set_recipe(self.obj, family, m, k)
+        if not ok:
+            common.message(self.obj.Status, "warning")
+        self.doc.recompute()
+        self._loading = True
+        self.load_from_object()
+        self._loading = False
+        self.update_classification()
+
+    @common.guarded("Editing coefficients")
+    def on_coefficients(self, *_):
+        for e, p in zip(self.edits, COEFFICIENT_PROPERTIES):
+            if getattr(self.obj, p) != e.text():
+                setattr(self.obj, p, e.text())
+        self.doc.recompute()
+        self._loading = True
+        self.form.orderSpin.setValue(self.obj.Order)
+        self.form.classSpin.setMaximum(max(self.obj.Order // 2, 0))
+        self.form.classSpin.setValue(self.obj.Class)
+        self.fill_families(self.obj.Family)
+        self._loading = False
+        self.update_classification()
+
+    @common.guarded("Changing the range")
+    def on_range(self, *_):
+        if self._loading:
+            return
+        t0, t1 = self.form.tStartSpin.value(), self.form.tEndSpin.value()
+        self.obj.TStart, self.obj.TEnd = t0, t1
+        self.on_time(self.form.timeSlider.value())
+        self.doc.recompute()
+
+    @common.guarded("Moving the preview")
+    def on_time(self, value):
+        if self._loading:
+            return
+        t = common.t_from_slider(value, self.obj.TStart, self.obj.TEnd)
+        self.obj.Time = t
+        self.form.timeLabel.setText(f"t = {t:.4g}")
+
+    # -- OK / Cancel -------------------------------------------------------------------
+    def do_accept(self):
+        self.on_coefficients()
+        if not self.form.tStartSpin.value() < self.form.tEndSpin.value():
+            common.message("the range needs t from < t to; fix the range or Cancel", "warning")
+            return False
+        if self.obj.Status != STATUS_OK:
+            common.message(f"{self.obj.Label}: {self.obj.Status}. Fix the coefficients or "
+                           "press Cancel", "warning")
+            return False
+        return True
+
+
+class CommandNewMotion:
+    def GetResources(self):
+        return {"Pixmap": common.icon_path("RationalMotion_NewMotion"),
+                "MenuText": "New rational motion",
+                "ToolTip": "Create a rational motion: choose order m and class k, then a "
+                           "family or 'generic', and edit its coefficients (live preview)"}
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None
+
+    @common.guarded("New rational motion")
+    def Activated(self):
+        common.show_panel(MotionPanel(doc=FreeCAD.ActiveDocument))
+
+
+FreeCADGui.addCommand("RationalMotion_NewMotion", CommandNewMotion())

@@ -1,0 +1,125 @@
+"""Bewegfläche from selected profile(s): the command, its task panel, the view provider.
+
+Select one or more profiles (sketches, objects with edges, or edges) and
+optionally a Motion; the panel picks the motion, the t-range (or the whole
+motion) and faces/shell/solid.  OK creates one MotionSurface per selected
+profile object, all in one undo transaction.
+"""
+import FreeCAD
+import FreeCADGui
+from PySide import QtGui
+
+from RationalMotion.app import make
+from RationalMotion.app.common import STATUS_OK, linked_shape
+from RationalMotion.app.surface_object import MODES
+from . import common
+
+
+class ViewProviderMotionSurface(common.ViewProviderBase):
+    """View provider of a MotionSurface (saved files name this class)."""
+    icon = "RationalMotion_Sweep"
+
+
+make.VIEW_PROVIDERS["MotionSurface"] = ViewProviderMotionSurface
+
+
+def profiles_from_selection(others):
+    """[(obj, [edge names])] of the selection, and the reasons for rejected items."""
+    profiles, rejected = [], []
+    for sel in others:
+        obj = sel.Object
+        if not common.is_shape_source(obj):
+            rejected.append(f"'{obj.Label}' has no shape")
+            continue
+        subs = [s for s in sel.SubElementNames if s.startswith("Edge")]
+        if sel.SubElementNames and not subs:
+            rejected.append(f"'{obj.Label}': select edges (not {', '.join(sel.SubElementNames)})"
+                            " or the whole object")
+            continue
+        try:
+            from RationalMotion.app import part
+            part.profile_from_shape(linked_shape(obj, subs))
+        except ValueError as e:
+            rejected.append(str(e))
+            continue
+        profiles.append((obj, subs))
+    return profiles, rejected
+
+
+class SweepPanel(common.TaskPanel):
+    ui_file = "sweep.ui"
+    transaction_name = "Create Bewegfläche"
+
+    def __init__(self, profiles, motion=None, doc=None):
+        super().__init__(doc)
+        self.profiles = profiles
+        self.created = []
+        f = self.form
+        motions = common.fill_motion_combo(f.motionCombo, self.doc, motion)
+        first = motion or (motions[0] if motions else None)
+        names = [o.Label + (f" ({', '.join(s)})" if s else "") for o, s in profiles]
+        f.profileLabel.setText("Profile: " + "; ".join(names))
+        if first is not None:
+            f.tStartSpin.setValue(first.TStart)
+            f.tEndSpin.setValue(first.TEnd)
+        from RationalMotion.app.common import preferences
+        f.modeCombo.setCurrentIndex(MODES.index(preferences()["shape_mode"]))
+        f.wholeCheck.toggled.connect(self.on_whole)
+
+    def on_whole(self, whole):
+        self.form.tStartSpin.setEnabled(not whole)
+        self.form.tEndSpin.setEnabled(not whole)
+
+    def do_accept(self):
+        f = self.form
+        motion = common.combo_motion(f.motionCombo, self.doc)
+        if motion is None:
+            common.message("no motion chosen; create one with 'New rational motion'")
+            return False
+        t_range = (f.tStartSpin.value(), f.tEndSpin.value())
+        whole = f.wholeCheck.isChecked()
+        if not whole and not t_range[0] < t_range[1]:
+            common.message(f"the range needs t from < t to (got {t_range}); fix it", "warning")
+            return False
+        self.open_transaction()
+        bad = []
+        for obj, subs in self.profiles:
+            s = make.make_sweep(self.doc, motion, (obj, subs) if subs else obj, t_range=t_range,
+                                whole=whole, mode=f.modeCombo.currentText())
+            self.created.append(s)
+            if s.Status != STATUS_OK:
+                bad.append(f"{s.Label}: {s.Status}")
+        if bad:
+            common.message("\n".join(bad), "warning")
+        return True
+
+
+class CommandSweep:
+    def GetResources(self):
+        return {"Pixmap": common.icon_path("RationalMotion_Sweep"),
+                "MenuText": "Bewegfläche",
+                "ToolTip": "Sweep the selected profile(s) (sketch, edges) under a rational "
+                           "motion: the exact NURBS surface B(t).p(v)"}
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None
+
+    @common.guarded("Bewegfläche")
+    def Activated(self):
+        doc = FreeCAD.ActiveDocument
+        motions, others = common.split_selection()
+        profiles, rejected = profiles_from_selection(others)
+        if rejected:
+            common.message("ignored in the selection: " + "; ".join(rejected), "warning")
+        if not profiles:
+            common.message("select a profile first: a sketch, a wire or edges (and optionally "
+                           "the Motion)", "warning")
+            return
+        if not common.motions_in(doc):
+            common.message("there is no motion in this document; create one with 'New "
+                           "rational motion' first", "warning")
+            return
+        common.show_panel(SweepPanel(profiles, motions[0] if motions else None, doc))
+
+
+FreeCADGui.addCommand("RationalMotion_Sweep", CommandSweep())

@@ -1,0 +1,120 @@
+"""Trajectory of the selected vertex: the command, its task panel, the view provider.
+
+Select vertices (or point objects) and optionally a Motion; OK creates one
+exact Trajectory per point (degree m, seed 000 Satz 6) in one undo transaction.
+"""
+import FreeCAD
+import FreeCADGui
+
+from RationalMotion.app import make
+from RationalMotion.app.common import STATUS_OK
+from RationalMotion.app.trajectory_object import point_of
+from . import common
+
+
+class ViewProviderTrajectory(common.ViewProviderBase):
+    """View provider of a Trajectory (saved files name this class)."""
+    icon = "RationalMotion_Trajectory"
+
+    def attach(self, vobj):
+        super().attach(vobj)
+        try:
+            vobj.LineColor = (0.18, 0.55, 0.23)
+            vobj.LineWidth = 3.0
+        except Exception:
+            pass
+
+
+make.VIEW_PROVIDERS["Trajectory"] = ViewProviderTrajectory
+
+
+def points_from_selection(others):
+    """[(obj, "VertexN" or "")] of the selection, and the reasons for rejected items."""
+    points, rejected = [], []
+    for sel in others:
+        obj = sel.Object
+        subs = [s for s in sel.SubElementNames if s.startswith("Vertex")]
+        if not subs:
+            if sel.SubElementNames:
+                rejected.append(f"'{obj.Label}.{sel.SubElementNames[0]}' is not a vertex")
+                continue
+            subs = [""]
+        for s in subs:
+            try:
+                point_of((obj, [s] if s else []))
+            except Exception as e:
+                rejected.append(str(e))
+                continue
+            points.append((obj, s))
+    return points, rejected
+
+
+class TrajectoryPanel(common.TaskPanel):
+    ui_file = "trajectory.ui"
+    transaction_name = "Create trajectory"
+
+    def __init__(self, points, motion=None, doc=None):
+        super().__init__(doc)
+        self.points = points
+        self.created = []
+        f = self.form
+        motions = common.fill_motion_combo(f.motionCombo, self.doc, motion)
+        first = motion or (motions[0] if motions else None)
+        f.pointLabel.setText("Point: " + "; ".join(
+            o.Label + (f".{s}" if s else "") for o, s in points))
+        if first is not None:
+            f.tStartSpin.setValue(first.TStart)
+            f.tEndSpin.setValue(first.TEnd)
+
+    def do_accept(self):
+        f = self.form
+        motion = common.combo_motion(f.motionCombo, self.doc)
+        if motion is None:
+            common.message("no motion chosen; create one with 'New rational motion'")
+            return False
+        t_range = (f.tStartSpin.value(), f.tEndSpin.value())
+        whole = f.wholeCheck.isChecked()
+        if not whole and not t_range[0] < t_range[1]:
+            common.message(f"the range needs t from < t to (got {t_range}); fix it", "warning")
+            return False
+        self.open_transaction()
+        bad = []
+        for obj, sub in self.points:
+            tr = make.make_trajectory(self.doc, motion, (obj, sub), t_range=t_range, whole=whole)
+            self.created.append(tr)
+            if tr.Status != STATUS_OK:
+                bad.append(f"{tr.Label}: {tr.Status}")
+        if bad:
+            common.message("\n".join(bad), "warning")
+        return True
+
+
+class CommandTrajectory:
+    def GetResources(self):
+        return {"Pixmap": common.icon_path("RationalMotion_Trajectory"),
+                "MenuText": "Trajectory of vertex",
+                "ToolTip": "The exact trajectory (a rational curve of degree m) of the selected "
+                           "vertex under a rational motion"}
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None
+
+    @common.guarded("Trajectory")
+    def Activated(self):
+        doc = FreeCAD.ActiveDocument
+        motions, others = common.split_selection()
+        points, rejected = points_from_selection(others)
+        if rejected:
+            common.message("ignored in the selection: " + "; ".join(rejected), "warning")
+        if not points:
+            common.message("select a vertex (or a point object) first, and optionally the "
+                           "Motion", "warning")
+            return
+        if not common.motions_in(doc):
+            common.message("there is no motion in this document; create one with 'New "
+                           "rational motion' first", "warning")
+            return
+        common.show_panel(TrajectoryPanel(points, motions[0] if motions else None, doc))
+
+
+FreeCADGui.addCommand("RationalMotion_Trajectory", CommandTrajectory())
