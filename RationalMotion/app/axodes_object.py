@@ -52,7 +52,7 @@ class AxodesProxy(ProxyBase):
                 obj.Time = float(motion_obj.Time)
 
     def add_properties(self, obj):
-        add_property(obj, "App::PropertyLink", "Motion", "Axodes",
+        add_property(obj, "App::PropertyLinkGlobal", "Motion", "Axodes",
                      "A spherical Motion")
         add_property(obj, "App::PropertyFloat", "TStart", "Axodes",
                      "Start of the parameter range", -1.0)

@@ -208,8 +208,9 @@ def linked_shape(obj, subs=()):
         raise ValueError(f"'{obj.Label}' has no shape; select a sketch, a wire or edges")
     shape = obj.Shape
     if shape.isNull():
-        raise ValueError(f"'{obj.Label}' has an empty shape (recompute it, or check that it "
-                         "has geometry)")
+        raise ValueError(f"'{obj.Label}' has an empty shape: a profile needs edges (lines, "
+                         "arcs, circles, B-splines); points and construction geometry do not "
+                         "count. Draw curves, or recompute the object")
     subs = [s for s in (subs or ()) if s]
     if subs:
         elements = []

@@ -88,9 +88,9 @@ class MotionSurfaceProxy(ProxyBase):
                 obj.Profile = profile
 
     def add_properties(self, obj):
-        add_property(obj, "App::PropertyLink", "Motion", "Bewegflaeche",
+        add_property(obj, "App::PropertyLinkGlobal", "Motion", "Bewegflaeche",
                      "The Motion that moves the profile")
-        add_property(obj, "App::PropertyLinkSubList", "Profile", "Bewegflaeche",
+        add_property(obj, "App::PropertyLinkSubListGlobal", "Profile", "Bewegflaeche",
                      "Profile: a sketch, any object with edges, or selected edges")
         add_property(obj, "App::PropertyFloat", "TStart", "Bewegflaeche",
                      "Start of the parameter range (the surface's u = t)", -1.0)

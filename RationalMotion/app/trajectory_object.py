@@ -61,8 +61,8 @@ class TrajectoryProxy(ProxyBase):
                 obj.Point = point
 
     def add_properties(self, obj):
-        add_property(obj, "App::PropertyLink", "Motion", "Trajectory", "The Motion")
-        add_property(obj, "App::PropertyLinkSub", "Point", "Trajectory",
+        add_property(obj, "App::PropertyLinkGlobal", "Motion", "Trajectory", "The Motion")
+        add_property(obj, "App::PropertyLinkSubGlobal", "Point", "Trajectory",
                      "The moving point: a vertex, or an object with one vertex")
         add_property(obj, "App::PropertyVector", "Position", "Trajectory",
                      "The moving point when Point is empty (world coordinates)")
