@@ -328,17 +328,29 @@ class Chain:
     # -- properties
     @property
     def links(self):
-        """The links as :class:`Link` tuples (None for a complexified chain)."""
+        """The links as :class:`Link` tuples (None for a complexified chain).
+
+        >>> Chain([(1, 2, 0)]).links
+        (Link(length=1.0, rate=2.0, phase=0.0),)
+        """
         return self._links
 
     @property
     def is_real(self):
-        """False for a complexified chain (an evolutoid with complex beta)."""
+        """False for a complexified chain (an evolutoid with complex beta).
+
+        >>> Chain([(1, -1, 0)]).evolutoid(0.5j).is_real
+        False
+        """
         return self._links is not None
 
     @property
     def rates_exact(self):
-        """The rates as Fractions, or None if one of them is not rational."""
+        """The rates as Fractions, or None if one of them is not rational.
+
+        >>> Chain([(1, 0.5, 0), (1, 2, 0)]).rates_exact
+        (Fraction(1, 2), Fraction(2, 1))
+        """
         if any(e is None for e in self._nu_exact):
             return None
         return tuple(e + 1 for e in self._nu_exact[:-1])
@@ -642,6 +654,7 @@ class Chain:
                 raise ValueError("u outside [-1, 3], the domain of the closed envelope curve")
             # t = u (u <= 1) or t = 1/(2 - u): theta/2 = atan2(1, 2 - u)
             half = np.where(a <= 1, np.arctan(a), np.arctan2(1.0, 2.0 - a))
+            half = np.where(half > math.pi / 2, half - math.pi, half)     # theta in (-pi, pi]
             phi = 2 * half / om
         return phi[0] if scalar else phi
 
@@ -737,8 +750,13 @@ class Chain:
         return roots
 
     def similar_evolutoids(self, c=1.0, sigma_n=None, reduced=False):
-        """The angles beta_j with K_{beta_1..beta_n} directly similar to K0; see
-        :func:`similar_evolutoids`."""
+        """The angles beta_j with K_{beta_1..beta_n} directly similar to K0 (eqs. 6-9).
+
+        Same as :func:`similar_evolutoids` ``(self, c, sigma_n, reduced)``.
+
+        >>> Chain([(1, -1, 0), (0.4, 4, 1.0)]).similar_evolutoids(1.0).n   # n0 = 4 roots
+        3
+        """
         return similar_evolutoids(self, c, sigma_n=sigma_n, reduced=reduced)
 
     @classmethod
@@ -988,7 +1006,13 @@ class Similarity(NamedTuple):
     message: str
 
     def apply(self, points):
-        """Apply the similarity to points (N, 2) (or (2,))."""
+        """Apply ``z -> scale e^{i angle} z + translation`` to points (N, 2) (or (2,)).
+
+        >>> a = Chain([(1, -1, 0)])
+        >>> r = similarity(a, a.evolutoid(math.pi / 2))
+        >>> bool(np.allclose(r.apply(a.envelope(0.3)), a.evolutoid(math.pi / 2).envelope(0.3 + r.shift)))
+        True
+        """
         p = np.asarray(points, float)
         z = p[..., 0] + 1j * p[..., 1]
         w = self.scale * cmath.exp(1j * self.angle) * z + complex(*self.translation)
@@ -1061,6 +1085,8 @@ def _sampler(curve, dense, closed):
             except ValueError:
                 raise ValueError("similarity: a complexified chain (complex beta) is not a real "
                                  "curve; compare K_{beta, conj(beta)} instead") from None
+        if curve.rates_exact is not None and not [k for k in curve._kappa_terms()[0] if k]:
+            return None, None                           # K0 is a single point
         period = curve.period
         if period is None:
             raise ValueError("similarity: the chain has non-rational rates, so its envelope does "
@@ -1174,11 +1200,15 @@ def similarity(curve_a, curve_b, samples=1024, tol=None, closed=None, dense=1 <<
         tol = 1e-4 if pts else 1e-6
     sa, spec_a = _sampler(curve_a, dense, closed)
     sb, spec_b = _sampler(curve_b, dense, closed)
+    nan2 = np.array([math.nan, math.nan])
+    if spec_a is None or spec_b is None:
+        return Similarity(math.nan, math.nan, nan2, math.inf, False, 0.0, False,
+                          f"curve_{'a' if spec_a is None else 'b'} is a single point: "
+                          "no similarity")
     if not (sa is not None and sb is not None
             and abs(sa.period - sb.period) <= 1e-9 * sa.period):
         sa = _to_arclength(spec_a, dense)
         sb = _to_arclength(spec_b, dense)
-    nan2 = np.array([math.nan, math.nan])
     if sa is None or sb is None:
         return Similarity(math.nan, math.nan, nan2, math.inf, False, 0.0, False,
                           "a curve has zero length (a point): no similarity")
@@ -1489,7 +1519,14 @@ class EvolutoidSimilarity(NamedTuple):
     """Result of :func:`similar_evolutoids`.
 
     ``K_{betas}`` = ``S e^{i angle}`` ``K0`` + translation, ``angle = sum(betas) - c``.
-    Quantities are complex (imaginary parts are rounding for real c).
+    Quantities are complex (imaginary parts are rounding for real c).  ``roots``
+    are the ``(zeta, multiplicity)`` used, ``tau``/``sigma`` the coefficients of
+    the polynomial part (``tau_j = c^j sigma_j``), ``C = prod sin beta_j``;
+    ``Cbar`` is NaN for the polynomial (c = 0) scheme.
+
+    >>> r = point_evolutoids(Chain([(1, -1, 0)]))
+    >>> r.n, r.S, np.allclose(r.sigma, [0, 4])
+    (2, 0j, True)
     """
     betas: np.ndarray
     S: complex
@@ -1503,18 +1540,28 @@ class EvolutoidSimilarity(NamedTuple):
     sigma: np.ndarray
 
     def evolutoid(self, chain):
-        """``K_{beta_1..beta_n}`` of ``chain`` (a real Chain when it is real)."""
+        """``K_{beta_1..beta_n}`` of ``chain`` (a real Chain when it is real).
+
+        >>> c = Chain([(1, -1, 0), (0.4, 4, 1.0)])
+        >>> similar_evolutoids(c, 1.0).evolutoid(c).is_real
+        True
+        """
         return iterated_evolutoid(chain, list(self.betas))
 
     def mismatch(self, chain):
         """Max over the frequencies nu of rho of ``|prod m(beta_j, nu) - S e^{-i nu angle}|``,
-        relative to ``max(|S|, 1)`` (0 for an exact solution)."""
+        relative to ``max(|S|, 1)`` (0 for an exact solution).
+
+        >>> c = Chain([(1, -1, 0), (0.4, 4, 1.0)])
+        >>> similar_evolutoids(c, 1.0).mismatch(c) < 1e-12
+        True
+        """
         worst = 0.0
         for nu in chain._modes():
             for sgn in (1, -1):
                 m = np.prod([evolutoid_multiplier(b, sgn * nu) for b in self.betas])
                 ref = self.S * cmath.exp(-1j * sgn * nu * self.angle)
-                worst = max(worst, abs(m - ref) / max(abs(self.S), 1.0))
+                worst = max(worst, float(abs(m - ref)) / max(abs(self.S), 1.0))
         return worst
 
 
@@ -1583,31 +1630,37 @@ def similar_evolutoids(chain, c=1.0, sigma_n=None, reduced=False):
     return _finish(roots, sigma, Cbar, tau, c, n)
 
 
+def _root_polynomial(roots):
+    """Coefficients (highest first) of prod (zeta - root)^m over roots and conjugates."""
+    poly = np.array([1.0 + 0j])
+    for z, m in _all_roots(roots):
+        for _ in range(m):
+            poly = np.convolve(poly, [1.0, -z])
+    return _real_if_close(poly)
+
+
 def _similar_c0(chain, sigma_n):
     roots = chain.characteristic_roots(1.0)
     if not roots:
         raise ValueError("K0 is a single point (only links of rate 0 or 2): nothing to be "
                          "similar to")
-    poly = np.array([1.0 + 0j])
-    for z, m in _all_roots(roots):
-        for _ in range(m):
-            poly = np.convolve(poly, [1.0, -z])
-    poly = _real_if_close(poly)
+    poly = _root_polynomial(roots)
     n = len(poly) - 1
     sigma = poly[1:].copy()
     sigma_hat = sigma[-1]
+    if sigma_n is None:
+        sigma_n = sigma_hat
     sigma[-1] = sigma_n
-    r = _finish(roots, sigma, 0.0, sigma, 0.0, n, S=0.0)
-    S = r.C * (sigma_n - sigma_hat)
-    return r._replace(S=complex(S), Cbar=complex(-1.0 if n == 0 else 0.0))
+    r = _finish(roots, sigma, complex(math.nan), sigma, 0.0, n, S=0.0)
+    return r._replace(S=complex(r.C * (sigma_n - sigma_hat)))
 
 
 def point_evolutoids(chain):
     """The angles for which K_{beta_1..beta_n} degenerates to a point (c = 0, S = 0; paper §2).
 
     ``prod (zeta + cot beta_j) = prod (zeta - zeta_k(1))`` over all roots and
-    conjugates.  Epi- and hypocycloids (ratio q): ``zeta = +-i|1/(q - 1)|``
-    and ``beta_{1,2} = +-(i/2) log(q/(2 - q))`` (mod pi).
+    conjugates (``sigma_n = sigma_hat_n``).  Epi- and hypocycloids (ratio q):
+    ``zeta = +-i|1/(q - 1)|`` and ``beta_{1,2} = +-(i/2) log(q/(2 - q))`` (mod pi).
 
     >>> b = point_evolutoids(Chain([(1, -1, 0)])).betas       # the astroid: +-(i/2) log 3
     >>> np.allclose(sorted(b.imag), [-0.5 * math.log(3), 0.5 * math.log(3)])
@@ -1615,15 +1668,10 @@ def point_evolutoids(chain):
     """
     if not isinstance(chain, Chain):
         raise ValueError(f"chain = {chain!r}: expected a Chain")
-    roots = chain.characteristic_roots(1.0)
-    if not roots:
-        raise ValueError("K0 is a single point (only links of rate 0 or 2): nothing to be "
-                         "similar to")
-    poly = np.array([1.0 + 0j])
-    for z, m in _all_roots(roots):
-        for _ in range(m):
-            poly = np.convolve(poly, [1.0, -z])
-    return _similar_c0(chain, complex(_real_if_close(poly)[-1]))
+    if not chain.is_real:
+        raise ValueError("point_evolutoids needs a real chain, not a complexified one")
+    r = _similar_c0(chain, None)
+    return r._replace(S=0j)
 
 
 def special_c_values(chain, c_max=10.0, samples=2000):
