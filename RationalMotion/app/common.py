@@ -246,10 +246,8 @@ def link_sub_items(value):
 
 
 @contextlib.contextmanager
-def progress(text, steps, threshold=None):
-    """FreeCAD's progress indicator (status bar / console), only for long work."""
-    if threshold is None:
-        threshold = preferences()["progress_threshold"]
+def progress(text, steps, threshold=2):
+    """FreeCAD's progress indicator (status bar / console) for ``steps >= threshold``."""
     bar = None
     if steps >= threshold:
         try:

@@ -42,21 +42,27 @@ def profile_curves(profile_links):
     return curves
 
 
-def sweep_surfaces(motion_obj, curves, t_range=None, whole=False, step=None):
-    """The world-coordinate NurbsSurfaces of ``curves`` swept by ``motion_obj``."""
+def sweep_surfaces(motion_obj, curves, t_range=None, whole=False, step=None, chunks=1):
+    """The world-coordinate NurbsSurfaces of ``curves`` swept by ``motion_obj``.
+
+    The curves go to rm.sweep in ``chunks`` groups (one group shares the Bernstein
+    form of B(t), whose root checks dominate the cost); ``step`` is called per group.
+    """
     M = core_motion(motion_obj)
     R, tr = frame(motion_obj)
     Rinv, trinv = R.T, -R.T @ tr
+    local = [transform_curve(c, Rinv, trinv) for c in curves]
+    size = max(1, -(-len(local) // max(1, chunks)))
     out = []
     notes = set()
-    for curve in curves:
-        local = transform_curve(curve, Rinv, trinv)
+    for i in range(0, len(local), size):
+        group = local[i:i + size]
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             if whole:
-                s = rm.sweep(M, local, full=True)
+                s = rm.sweep(M, group, full=True)
             else:
-                s = rm.sweep(M, local, t_range=t_range)
+                s = rm.sweep(M, group, t_range=t_range)
         for w in caught:
             notes.add(str(w.message).split(":")[0])
         out += [transform_surface(x, R, tr) for x in flatten(s)]
@@ -123,9 +129,10 @@ class MotionSurfaceProxy(ProxyBase):
                 raise ValueError(f"TStart={obj.TStart} must be smaller than TEnd={obj.TEnd}")
             core_motion(obj.Motion)     # a bad motion is named before the profile
             curves = profile_curves(obj.Profile)
-            with progress(f"Bewegfläche {obj.Label}", len(curves)) as step:
+            chunks = 10 if len(curves) >= preferences()["progress_threshold"] else 1
+            with progress(f"Bewegfläche {obj.Label}", chunks) as step:
                 surfaces, notes = sweep_surfaces(obj.Motion, curves, (obj.TStart, obj.TEnd),
-                                                 obj.WholeMotion, step)
+                                                 obj.WholeMotion, step, chunks)
             shape = part.to_shape(surfaces, mode=obj.Mode)
             if shape.isNull():
                 raise ValueError("the sweep gave an empty shape")

@@ -16,6 +16,14 @@ class ViewProviderAxodes(common.ViewProviderBase):
     """View provider of the Axodes (saved files name this class)."""
     icon = "RationalMotion_Axodes"
 
+    def __init__(self, vobj):
+        super().__init__(vobj)
+        try:
+            vobj.ShapeColor = (0.95, 0.65, 0.35)
+            vobj.Transparency = 30
+        except Exception:
+            pass
+
 
 make.VIEW_PROVIDERS["Axodes"] = ViewProviderAxodes
 

@@ -147,6 +147,9 @@ class TaskPanel:
     def close(self):
         ACTIVE["panel"] = None
         FreeCADGui.Control.closeDialog()
+        gdoc = FreeCADGui.ActiveDocument
+        if gdoc is not None and gdoc.getInEdit() is not None:
+            gdoc.resetEdit()
 
     # subclasses implement do_accept() -> bool (False keeps the panel open)
     def do_accept(self):
@@ -231,6 +234,5 @@ def status_of(obj):
 
 
 def is_shape_source(obj):
-    """Objects that can serve as profile: anything with a non-empty shape with edges."""
-    shape = getattr(obj, "Shape", None)
-    return shape is not None and not shape.isNull() and proxy_type(obj) != "Motion"
+    """Objects that may serve as profile (their edges are checked later, with reasons)."""
+    return hasattr(obj, "Shape") and proxy_type(obj) != "Motion"

@@ -19,6 +19,13 @@ class ViewProviderMotionSurface(common.ViewProviderBase):
     """View provider of a MotionSurface (saved files name this class)."""
     icon = "RationalMotion_Sweep"
 
+    def __init__(self, vobj):
+        super().__init__(vobj)
+        try:                    # only for new objects: a restored file keeps its colours
+            vobj.ShapeColor = (0.36, 0.62, 0.88)
+        except Exception:
+            pass
+
 
 make.VIEW_PROVIDERS["MotionSurface"] = ViewProviderMotionSurface
 

@@ -16,8 +16,8 @@ class ViewProviderTrajectory(common.ViewProviderBase):
     """View provider of a Trajectory (saved files name this class)."""
     icon = "RationalMotion_Trajectory"
 
-    def attach(self, vobj):
-        super().attach(vobj)
+    def __init__(self, vobj):
+        super().__init__(vobj)
         try:
             vobj.LineColor = (0.18, 0.55, 0.23)
             vobj.LineWidth = 3.0
