@@ -17,7 +17,7 @@ class RationalMotionWorkbench(FreeCADGui.Workbench):  # noqa: F821 (FreeCADGui i
 
     def Initialize(self):
         import RationalMotion.gui as rmgui
-        self.commands = list(rmgui.COMMANDS)
+        self.commands = rmgui.toolbar_commands()
         self.appendToolbar("Rational Motion", self.commands)
         self.appendMenu("Rational Motion", self.commands)
         rmgui.add_preference_page()

@@ -143,4 +143,5 @@ class CommandAnimate:
         common.show_panel(AnimatePanel(objects, motions[0] if motions else None, doc))
 
 
+COMMANDS = ["RationalMotion_Animate"]
 FreeCADGui.addCommand("RationalMotion_Animate", CommandAnimate())

@@ -114,4 +114,5 @@ class CommandAxodes:
         common.show_panel(AxodesPanel(motions[0] if motions else None, doc))
 
 
+COMMANDS = ["RationalMotion_Axodes"]
 FreeCADGui.addCommand("RationalMotion_Axodes", CommandAxodes())

@@ -64,4 +64,5 @@ class CommandClassify:
         common.show_panel(ClassifyPanel(motions[0] if motions else None, doc))
 
 
+COMMANDS = ["RationalMotion_Classify"]
 FreeCADGui.addCommand("RationalMotion_Classify", CommandClassify())

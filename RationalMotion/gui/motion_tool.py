@@ -332,4 +332,5 @@ class CommandNewMotion:
         common.show_panel(MotionPanel(doc=FreeCAD.ActiveDocument))
 
 
+COMMANDS = ["RationalMotion_NewMotion"]
 FreeCADGui.addCommand("RationalMotion_NewMotion", CommandNewMotion())

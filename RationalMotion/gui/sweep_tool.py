@@ -129,4 +129,5 @@ class CommandSweep:
         common.show_panel(SweepPanel(profiles, motions[0] if motions else None, doc))
 
 
+COMMANDS = ["RationalMotion_Sweep"]
 FreeCADGui.addCommand("RationalMotion_Sweep", CommandSweep())

@@ -117,4 +117,5 @@ class CommandTrajectory:
         common.show_panel(TrajectoryPanel(points, motions[0] if motions else None, doc))
 
 
+COMMANDS = ["RationalMotion_Trajectory"]
 FreeCADGui.addCommand("RationalMotion_Trajectory", CommandTrajectory())

@@ -124,7 +124,7 @@ class WorkbenchGui(unittest.TestCase):
         texts = [a.text() for a in bar.actions()]
         for name in COMMANDS:
             self.assertIn(FreeCADGui.Command.get(name).getInfo()["menuText"], texts)
-        for a in bar.actions():
+        for a in (a for a in bar.actions() if not a.isSeparator()):
             self.assertFalse(a.icon().isNull(), f"toolbar action {a.text()} has no icon")
         menus = [m.title() for m in FreeCADGui.getMainWindow().menuBar().findChildren(QtGui.QMenu)]
         self.assertIn("Rational Motion", menus)
