@@ -394,7 +394,7 @@ class Chain:
         return r[0] if scalar else r
 
     def envelope(self, phi):
-        """Points of the envelope K0: ``x = h n + h' n'``, shape (N, 2) ((2,) for scalar phi).
+        """Points of the envelope K0 (paper §3): ``x = h n + h' n'``, shape (N, 2) or (2,).
 
         ``n = (-sin phi, cos phi)``; complex ``z = (i h - h') e^{i phi}``.  A
         complexified chain gives complex coordinates.
@@ -488,7 +488,9 @@ class Chain:
         return 2 * math.pi / float(self._omega(terms))
 
     def rational_parametrization(self, phi_center=0.0):
-        """Homogeneous polynomials ``[x0, x1, x2, x3]`` of K0 in ``t = tan(Omega (phi - phi_center)/2)``.
+        """Homogeneous polynomials ``[x0, x1, x2, x3]`` of K0 (paper §3) in ``t``.
+
+        ``t = tan(Omega (phi - phi_center)/2)``.
 
         Half-angle substitution: with ``theta = Omega (phi - phi_center)`` and
         ``e^{i theta} = (1 + i t)/(1 - i t)``,
@@ -542,10 +544,15 @@ class Chain:
 
     @property
     def degree(self):
-        """Degree of :meth:`envelope_curve`: ``2 max|kappa| / Omega``.
+        """Degree of :meth:`envelope_curve` (paper §3): ``2 max|kappa| / Omega``.
 
-        For rates ``p_j/N`` (N the common denominator, Omega = 1/N in
-        general) this is ``2 N (1 + max_j |w_j - 1|)``.
+        ``z(phi) = sum c_kappa e^{i kappa phi}`` has the exponents
+        ``kappa = w_j`` and ``2 - w_j`` of every link (a link of rate 0 or 2 only
+        has ``kappa = 0``: a translation) and ``kappa = 1`` for the offset, so
+        ``max|kappa| = 1 + max_j |w_j - 1|``.  ``Omega`` is the gcd of the
+        nonzero exponents: for rates ``p_j/N`` in lowest common terms it is
+        ``1/N`` (``2/N`` when every ``p_j`` is even, N odd and no offset), so
+        the degree is ``2 N (1 + max_j |w_j - 1|)`` (resp. half of it).
 
         >>> Chain([(1, -1, 0)]).degree, Chain([(1, Fraction(4, 3), 0)]).degree
         (6, 4)
@@ -813,7 +820,7 @@ def _gauss_binomial_product(p, q):
 # ---------------------------------------------------------------------------
 # general planar curves
 class PlanarCurve:
-    """A planar parametric curve ``t -> point``, for the numerical routes.
+    """A planar parametric curve ``t -> point``, for the numerical routes (evolutoid, similarity).
 
     ``func(t)`` takes a 1-D array and returns (N, 2), (N, 3) (z ignored) or
     complex (N,) points; ``t_range = (t0, t1)``.  ``closed=None`` detects
@@ -940,16 +947,18 @@ def _numerical_evolutoid(curve, beta, step=None):
     def func(t):
         x, d1, d2 = _derivatives(pc, np.asarray(t, float), h)
         cross = (np.conj(d1) * d2).imag
-        with np.errstate(divide="ignore", invalid="ignore"):
-            s = sb * np.abs(d1) ** 2 / cross
-        s = np.where(sb == 0, 0.0, s)
-        return x + s * rot * d1
+        if sb == 0:
+            return x
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            return x + (sb * np.abs(d1) ** 2 / cross) * (rot * d1)
 
     return PlanarCurve(func, pc.t_range, pc.closed, pc.knots)
 
 
 def evolutoid(curve, beta, step=None):
     """The evolutoid K_beta of a curve: the envelope of the lines meeting its tangents under beta.
+
+    Paper §0 (``K_{beta_1 ... beta_n}`` is the iteration).
 
     * :class:`Chain`: exact, a Chain again (iterate for K_{beta_1..beta_n});
       ``h_beta(psi) = cos(beta) h(psi - beta) + sin(beta) h'(psi - beta)``;
@@ -971,7 +980,7 @@ def evolutoid(curve, beta, step=None):
 
 
 def iterated_evolutoid(curve, betas, step=None):
-    """``K_{beta_1 ... beta_n}``: evolutoids applied in turn (they commute for chains).
+    """``K_{beta_1 ... beta_n}`` (paper §0): evolutoids applied in turn (they commute for chains).
 
     A complexified result of a chain whose imaginary part is rounding (angles
     closed under conjugation) is returned as a real Chain.
@@ -1010,7 +1019,8 @@ class Similarity(NamedTuple):
 
         >>> a = Chain([(1, -1, 0)])
         >>> r = similarity(a, a.evolutoid(math.pi / 2))
-        >>> bool(np.allclose(r.apply(a.envelope(0.3)), a.evolutoid(math.pi / 2).envelope(0.3 + r.shift)))
+        >>> ev = a.evolutoid(math.pi / 2)
+        >>> bool(np.allclose(r.apply(a.envelope(0.3)), ev.envelope(0.3 + r.shift)))
         True
         """
         p = np.asarray(points, float)
@@ -1169,7 +1179,9 @@ def _refine(sa, sb, grid, sign, delta0, step):
 
 
 def similarity(curve_a, curve_b, samples=1024, tol=None, closed=None, dense=1 << 15):
-    """A direct similarity ``z -> s z + w`` (``s = scale e^{i angle}``) mapping curve_a onto curve_b.
+    """A direct similarity ``z -> s z + w`` (s = scale e^{i angle}) mapping curve_a onto curve_b.
+
+    The paper's ``T_a[K0] = K_{beta_1..beta_n}`` (§0), tested on samples.
 
     Curves: a real :class:`Chain` (one period of K0), a NurbsCurve, a
     :class:`PlanarCurve`, or sampled points (N, 2)/(N, 3)/complex (N,).
@@ -1269,21 +1281,22 @@ def characteristic_root(lam, lam_prime, c=1.0, *, ratio=None):
     fixed ``const (lambda/lambda')^(h+1) phi^h e^{lambda phi}``, moving
     ``const phi^h e^{lambda' phi}``.  Use ``math.inf`` for an infinite value.
 
-    ==============================  =========================================  ==========================
-    case                            geometry                                   zeta
-    ==============================  =========================================  ==========================
-    lambda, lambda' finite, != 0    spiral-like polodes                        c l l'/(l' - l) + i|c l/(l' - l)|
-    lambda = inf                    fixed polode a straight line               -c lambda' + i|c|
-    lambda = lambda' = 0,           circles (h = 0) or phi^h curves, radius    i |c/(ratio - 1)|
-    ``ratio`` = lambda'/lambda      ratio q = rolling/fixed
-    ratio = 0 / lambda' = 0         fixed polode a line, moving a circle       i|c|
-    (or lambda = inf, lambda' = 0)  (circle rolling on a line: cycloids)
-    ratio = inf / lambda = 0        fixed polode a point: rotation about it    0 (real root xi)
-    lambda' = inf                   moving polode a straight line              c lambda (real root xi)
-    lambda = 0, lambda' = inf       a line turning about a fixed point         0
-    lambda = lambda' (ratio = 1)    rigid link: the polodes coincide           ValueError
-    lambda = lambda' = inf          two lines: no rolling                      ValueError
-    ==============================  =========================================  ==========================
+    Cases (geometry; zeta):
+
+    * lambda, lambda' finite, nonzero, different: spiral-like polodes;
+      ``c l l'/(l' - l) + i |c l/(l' - l)|`` (eq. 4).
+    * ``lambda = inf``: the fixed polode is a straight line; ``-c lambda' + i|c|``.
+    * ``lambda = lambda' = 0`` with ``ratio = lambda'/lambda``: circles (h = 0)
+      or ``phi^h`` curves, ``ratio`` = rolling/fixed radius q; ``i |c/(q - 1)|``.
+    * ``ratio = 0`` or ``lambda' = 0`` (or ``lambda = inf, lambda' = 0``): a
+      circle rolling on a straight line (common cycloids); ``i|c|``.
+    * ``ratio = inf`` or ``lambda = 0``: the fixed polode is a point, a rotation
+      about it; ``0`` (a real root xi).
+    * ``lambda' = inf``: the moving polode is a straight line; ``c lambda`` (real
+      root xi); with ``lambda = 0`` a line turning about a fixed point, ``0``.
+    * ``lambda = lambda'`` (``ratio = 1``): a rigid link, the polodes coincide
+      and cannot roll: ValueError.  ``lambda = lambda' = inf``: two lines, no
+      rolling: ValueError.
 
     >>> characteristic_root(0, 0, ratio=0.5)      # the astroid, q = 1/2: i|1/(q - 1)|
     2j
@@ -1482,7 +1495,9 @@ def _real_if_close(x, tol=1e-9):
 
 
 def angles_from_sigma(sigma):
-    """The angles beta_j from ``zeta^n + sigma_1 zeta^(n-1) + ... + sigma_n = prod (zeta + cot beta_j)``.
+    """The angles beta_j of ``zeta^n + sigma_1 zeta^(n-1) + ... + sigma_n = prod(zeta + cot b_j)``
+
+    Step ``sigma -> beta`` of the scheme after (8); paper §2 (``ctg beta``).
 
     ``cot beta = w`` gives ``beta = -(i/2) log((w + i)/(w - i))`` (mod pi; the
     real part is put into (-pi/2, pi/2]).  Complex ``w`` give complex angles.
@@ -1675,7 +1690,9 @@ def point_evolutoids(chain):
 
 
 def special_c_values(chain, c_max=10.0, samples=2000):
-    """The c in (0, c_max] where 1/Cbar of system (8) vanishes (system 9 applies there).
+    """The c in (0, c_max] where 1/Cbar of system (8) vanishes (system (9) applies there).
+
+    There (9), ``det = 0``, has a nontrivial solution with ``n = n0 - 2``.
 
     ``1/Cbar(c)`` is real and analytic in c; sign changes on a grid are refined
     by bisection (poles, where |1/Cbar| grows, are skipped).

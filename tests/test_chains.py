@@ -123,7 +123,8 @@ def test_scalar_and_shapes(astroid):
 def test_astroid_implicit_equation(astroid):
     """K0 of the Cardan motion is |x|^(2/3) + |y|^(2/3) = 2^(2/3)."""
     p = astroid.envelope(np.linspace(0, 2 * math.pi, 400))
-    assert np.abs(np.abs(p[:, 0]) ** (2 / 3) + np.abs(p[:, 1]) ** (2 / 3) - 2 ** (2 / 3)).max() < 1e-12
+    lhs = np.abs(p[:, 0]) ** (2 / 3) + np.abs(p[:, 1]) ** (2 / 3)
+    assert np.abs(lhs - 2 ** (2 / 3)).max() < 1e-12
 
 
 def test_rate_one_is_an_offset():
@@ -183,7 +184,8 @@ def test_envelope_curve_arc():
         phi = np.linspace(*rng, 40)
         got = cv.evaluate(c.curve_parameter(phi, rng))[:, :2]
         assert np.abs(got - numeric_envelope(links, 0.25, phi)).max() < 1e-9
-        assert np.abs(cv.evaluate(cv.domain[0])[:2] - numeric_envelope(links, 0.25, np.array(rng[0]))).max() < 1e-9
+        start = numeric_envelope(links, 0.25, np.array(rng[0]))
+        assert np.abs(cv.evaluate(cv.domain[0])[:2] - start).max() < 1e-9
 
 
 def test_float_rates_that_are_small_rationals():
@@ -215,7 +217,8 @@ def test_astroid_evolute(astroid):
     ev = evolutoid(astroid, math.pi / 2)
     p = ev.envelope(np.linspace(0, 2 * math.pi, 400))
     z = (p[:, 0] + 1j * p[:, 1]) * cmath.exp(-1j * math.pi / 4)
-    assert np.abs(np.abs(z.real) ** (2 / 3) + np.abs(z.imag) ** (2 / 3) - 4 ** (2 / 3)).max() < 1e-11
+    lhs = np.abs(z.real) ** (2 / 3) + np.abs(z.imag) ** (2 / 3)
+    assert np.abs(lhs - 4 ** (2 / 3)).max() < 1e-11
     r = similarity(astroid, ev)
     assert r.ok and abs(r.scale - 2) < 1e-12
     assert abs((math.degrees(r.angle) - 45 + 45) % 90 - 45) < 1e-9
@@ -249,8 +252,9 @@ def test_cycloid_evolutes_classical_factors(R, r, sign):
 
 
 def test_common_cycloid_evolute_is_congruent():
-    """x = t - sin t, y = 1 - cos t: evolute (t + sin t, cos t - 1), the cycloid moved by (pi, -2)."""
-    cyc = PlanarCurve(lambda t: np.stack([t - np.sin(t), 1 - np.cos(t)], -1), (0.3, 2 * math.pi - 0.3))
+    """x = t - sin t, y = 1 - cos t: evolute (t + sin t, cos t - 1), the cycloid moved (pi, -2)."""
+    cyc = PlanarCurve(lambda t: np.stack([t - np.sin(t), 1 - np.cos(t)], -1),
+                      (0.3, 2 * math.pi - 0.3))
     assert not cyc.closed
     t = np.linspace(0.3, 2 * math.pi - 0.3, 60)
     ref = np.stack([t + np.sin(t), np.cos(t) - 1], -1)
@@ -271,7 +275,8 @@ def test_evolutoids_commute_and_compose():
     assert np.abs(K.support(psi) - evolutoid_support_ref(links, -0.3, betas, psi)).max() < 1e-11
     one = c.evolutoid(0.2 + 0.5j)
     assert not one.is_real
-    assert np.abs(one.support(psi) - evolutoid_support_ref(links, -0.3, [0.2 + 0.5j], psi)).max() < 1e-12
+    ref = evolutoid_support_ref(links, -0.3, [0.2 + 0.5j], psi)
+    assert np.abs(one.support(psi) - ref).max() < 1e-12
 
 
 # ---------------------------------------------------------------------------
@@ -412,7 +417,7 @@ def test_characteristic_root_table_limits():
     lim = characteristic_root
     assert lim(math.inf, 0.8, c) == pytest.approx(lim(big, 0.8, c), abs=1e-8)       # line
     assert lim(0, 0, c, ratio=0.4) == pytest.approx(lim(tiny, 0.4 * tiny, c), abs=1e-8)  # circles
-    assert lim(math.inf, 0, c) == 1j * c == pytest.approx(lim(big, tiny, c), abs=1e-8)   # line + circle
+    assert lim(math.inf, 0, c) == 1j * c == pytest.approx(lim(big, tiny, c), abs=1e-8)  # cycloid
     assert lim(0, 0, c, ratio=0) == 1j * c
     assert lim(0.8, 0, c) == 1j * c
     assert lim(0.6, math.inf, c) == pytest.approx(lim(0.6, big, c), abs=1e-8)        # moving line
