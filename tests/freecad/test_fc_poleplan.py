@@ -120,6 +120,12 @@ class PolePlanObjects(unittest.TestCase):
             if eq.is_finite_point(v) and abs(v - plan_frame_centre(plan)) < obj.DrawnExtent:
                 self.assertAlmostEqual(abs(pts["V" + "".join(map(str, key))] - v), 0, delta=TOL)
 
+    def test_docstring_examples(self):
+        import doctest
+        res = doctest.testmod(eo)
+        self.assertEqual(res.failed, 0)
+        self.assertGreater(res.attempted, 5)
+
     # -- the motion object ------------------------------------------------------
     def test_motion_object(self):
         m = eo.make_equiform_motion(self.doc, [1, 0.5 + 1j], "1j, 2", name="M")
