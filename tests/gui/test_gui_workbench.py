@@ -380,6 +380,57 @@ class WorkbenchGui(unittest.TestCase):
         self.doc.recompute()
         self.assertEqual(s2.Status, "OK")
 
+    # -- the README picture ----------------------------------------------------------------------------
+    def test_80_docs_picture(self):
+        """out/gui/workbench.png: the window with the motion panel and a Bewegfläche.
+
+        The 3D view is rendered offscreen (saveImage) and pasted into the window grab,
+        because a grab of the GL widget is blank under Xvfb.  docs/img/workbench.png
+        is a copy of this file.
+        """
+        import RationalMotion as rm
+        from RationalMotion.app import make
+        mw = FreeCADGui.getMainWindow()
+        mw.showMaximized()
+        m = make.make_motion(self.doc, "twin_crank")
+        m.PreviewScale = 1.0
+        sk = self.doc.addObject("Sketcher::SketchObject", "Profile")
+        sk.addGeometry(Part.Circle(V(0, 0, 1.2), V(0, 0, 1), 0.35))
+        self.doc.recompute()
+        s = make.make_sweep(self.doc, m, sk, t_range=(-1, 1))
+        self.assertEqual(s.Status, "OK", s.Status)
+        m.ViewObject.Proxy.doubleClicked(m.ViewObject)       # the motion panel, for the picture
+        process(0.2)
+        view = FreeCADGui.ActiveDocument.ActiveView
+        view.viewIsometric()
+        view.fitAll()
+        process(0.2)
+        area = mw.findChild(QtGui.QMdiArea)
+        sub = area.currentSubWindow() or area
+        widget = sub.widget() if hasattr(sub, "widget") and sub.widget() else sub
+        origin = widget.mapTo(mw, widget.rect().topLeft())
+        w, h = widget.width(), widget.height()
+        tmp = os.path.join(OUT, "view3d.png")
+        view.saveImage(tmp, w, h, "White")
+        dock = mw.findChild(QtGui.QDockWidget, "Report view")
+        visible = dock is not None and dock.isVisible()
+        if visible:
+            dock.hide()
+            process(0.1)
+            origin = widget.mapTo(mw, widget.rect().topLeft())
+            w, h = widget.width(), widget.height()
+            view.saveImage(tmp, w, h, "White")
+        shot = mw.grab()
+        if visible:
+            dock.show()
+        painter = QtGui.QPainter(shot)
+        painter.drawImage(origin, QtGui.QImage(tmp))
+        painter.end()
+        path = os.path.join(OUT, "workbench.png")
+        self.assertTrue(shot.save(path))
+        self.assertGreater(os.path.getsize(path), 20000)
+        self.panel().reject()
+
     # -- finally ---------------------------------------------------------------------------------
     def test_99_report_view_has_no_traceback(self):
         text = report_text()[self.report_start:]
