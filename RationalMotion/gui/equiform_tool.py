@@ -115,17 +115,18 @@ class ViewProviderPolePlan(_ViewProvider):
     icon = "RationalMotion_PolePlan"
     _pending = False
 
+    def __init__(self, vobj):
+        super().__init__(vobj)
+        try:                            # defaults of a new plan (a reopened file keeps its own)
+            vobj.LineWidth = 2.0
+            vobj.PointSize = 1.0        # the Part vertices hide under the markers
+        except Exception:
+            pass
+
     def attach(self, vobj):
         from pivy import coin
         super().attach(vobj)
-        if "ShowLabels" not in vobj.PropertiesList:
-            vobj.addProperty("App::PropertyBool", "ShowLabels", "Pole plan",
-                             "Show the labels P, s, V of the points")
-            vobj.ShowLabels = True
-        if "LabelSize" not in vobj.PropertiesList:
-            vobj.addProperty("App::PropertyFloat", "LabelSize", "Pole plan",
-                             "Font size of the labels (points)")
-            vobj.LabelSize = 16.0
+        self.add_properties(vobj)
         self.switch = coin.SoSwitch()
         self.labels = coin.SoSeparator()
         pick = coin.SoPickStyle()
@@ -138,12 +139,19 @@ class ViewProviderPolePlan(_ViewProvider):
         self.labels.addChild(self.content)
         self.switch.addChild(self.labels)
         vobj.RootNode.addChild(self.switch)
-        try:
-            vobj.LineWidth = 2.0
-            vobj.PointSize = 1.0        # the Part vertices hide under the markers
-        except Exception:
-            pass
         self.schedule_redraw()
+
+    @staticmethod
+    def add_properties(vobj):
+        """View properties, added when missing (so older files gain them)."""
+        if "ShowLabels" not in vobj.PropertiesList:
+            vobj.addProperty("App::PropertyBool", "ShowLabels", "Pole plan",
+                             "Show the labels P, s, V of the points")
+            vobj.ShowLabels = True
+        if "LabelSize" not in vobj.PropertiesList:
+            vobj.addProperty("App::PropertyFloat", "LabelSize", "Pole plan",
+                             "Font size of the labels (points)")
+            vobj.LabelSize = 16.0
 
     def updateData(self, obj, prop):
         if prop in EDGE_PROPS:

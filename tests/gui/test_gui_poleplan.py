@@ -109,7 +109,7 @@ class PolePlanGui(unittest.TestCase):
         bad = [t for lvl, t in self.common.MESSAGES if " failed: " in t]
         self.assertEqual(bad, [], "an unexpected exception reached the user")
 
-    # -- registration ---------------------------------------------------------------------------
+    # -- registration -----------------------------------------------------------------------------
     def test_00_commands_with_icons(self):
         registered = FreeCADGui.listCommands()
         for name in COMMANDS:
@@ -124,12 +124,12 @@ class PolePlanGui(unittest.TestCase):
             for name in COMMANDS:
                 self.assertIn(FreeCADGui.Command.get(name).getInfo()["menuText"], texts)
 
-    # -- the equiform motion panel ------------------------------------------------------------------
+    # -- the equiform motion panel --------------------------------------------------------------
     def test_10_equiform_motion_panel(self):
         self.run_command("RationalMotion_EquiformMotion")
         p = self.panel()
         obj, f = p.obj, p.form
-        self.assertTrue(self.eo.is_equiform_motion(obj))
+        self.assertTrue(self.eo.is_equiform_motion(obj))  # created at once (live)
         self.type_text(f.aEdit, "1, 0.5+1j")
         self.type_text(f.bEdit, "1j, 2")
         self.assertEqual((obj.A, obj.B), ("1, 0.5+1j", "1j, 2"))
@@ -179,7 +179,7 @@ class PolePlanGui(unittest.TestCase):
         self.assertEqual(obj.B, "1j, 2")
         self.assertNoUnexpected()
 
-    # -- the pole plan panel -----------------------------------------------------------------------
+    # -- the pole plan panel --------------------------------------------------------------------
     def test_20_pole_plan_panel_animation_and_screenshot(self):
         m1, m2, m3 = self.motions()
         extra = self.eo.make_equiform_motion(self.doc, "1, -0.5+1.5j", "2, -1",
@@ -331,6 +331,9 @@ class PolePlanGui(unittest.TestCase):
     def test_40_save_reopen_in_gui(self):
         ms = self.motions()
         plan = self.eo.make_pole_plan(self.doc, ms, t=0.2)
+        self.assertEqual(plan.ViewObject.LineWidth, 2.0)        # the plan's default
+        plan.ViewObject.LineWidth = 3.0
+        plan.ViewObject.LabelSize = 12.0
         path = os.path.join(self.tmp, "gui_poleplan.FCStd")
         self.doc.saveAs(path)
         FreeCAD.closeDocument(self.doc.Name)
@@ -340,6 +343,7 @@ class PolePlanGui(unittest.TestCase):
         self.assertEqual(plan.ViewObject.Proxy.__class__.__name__, "ViewProviderPolePlan")
         self.assertEqual(self.doc.getObject("M1").ViewObject.Proxy.__class__.__name__,
                          "ViewProviderEquiformMotion")
+        self.assertEqual((plan.ViewObject.LineWidth, plan.ViewObject.LabelSize), (3.0, 12.0))
         vp = plan.ViewObject.Proxy
         self.assertEqual(count_nodes(vp.labels, "SoText2"), len(plan.Labels))
         self.doc.getObject("M1").B = "0, 2"
