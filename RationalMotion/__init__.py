@@ -10,4 +10,4 @@ __version__ = "0.1.0"
 from .motion import Motion  # noqa: F401,E402
 from . import motions  # noqa: F401,E402
 from .sweep import sweep  # noqa: F401,E402
-from . import profiles, spherical  # noqa: F401,E402
+from . import profiles, spherical, chains, equiform  # noqa: F401,E402

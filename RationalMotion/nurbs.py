@@ -67,6 +67,10 @@ def check_range(t_range, what="t_range"):
         if isinstance(t, float) and not math.isfinite(t):
             raise ValueError(f"{what}: {t!r} is not finite; to cover the whole motion "
                              "use full=True")
+        if abs(t) > 1e12:
+            raise ValueError(f"{what}: |t| = {float(abs(t)):.3g} is too large (limit 1e12); "
+                             "the coefficients would overflow. To cover the whole motion "
+                             "use full=True")
         out.append(t)
     if not out[0] < out[1]:
         raise ValueError(f"{what}: t0={out[0]} must be smaller than t1={out[1]}")
@@ -300,25 +304,22 @@ def power_to_bernstein(coeffs, t0, t1, degree):
     if p.degree > degree:
         raise ValueError(f"polynomial of degree {p.degree} does not fit degree {degree}")
     exact = p.is_exact and is_exact_number(t0) and is_exact_number(t1)
-    if exact:
-        t0, t1 = Fraction(t0), Fraction(t1)
-    else:
-        p, t0, t1 = p.as_float(), float(t0), float(t1)
+    # Always convert exactly (floats at their binary value) and round once at the end:
+    # the float change of basis is ill-conditioned at high degree.
+    p = p.exact()
+    t0, t1 = to_fraction(t0), to_fraction(t1)
     c = list(p.compose_affine(t0, t1 - t0).coeffs)
     c += [0] * (degree + 1 - len(c))
     out = []
     for k in range(degree + 1):
-        acc = 0
+        acc = Fraction(0)
         for j in range(k + 1):
-            if c[j] == 0:
-                continue
-            if exact:
+            if c[j] != 0:
                 acc += Fraction(math.comb(k, j), math.comb(degree, j)) * c[j]
-            else:
-                acc += math.comb(k, j) / math.comb(degree, j) * c[j]
-        if exact and isinstance(acc, Fraction) and acc.denominator == 1:
-            acc = int(acc)
-        out.append(acc)
+        if exact:
+            out.append(int(acc) if acc.denominator == 1 else acc)
+        else:
+            out.append(float(acc))
     return out
 
 

@@ -94,3 +94,14 @@ def test_bad_ranges():
         curve_from_homogeneous([[1], [0, 1], [0], [0]], (1, 1))
     with pytest.raises(ValueError, match="not finite"):
         curve_from_homogeneous([[1], [0, 1], [0], [0]], (0, float("nan")))
+
+
+def test_float_conversion_is_accurate_at_high_degree():
+    """The change of basis is done exactly even for float input (rounded once)."""
+    rng = np.random.default_rng(5)
+    polys = [[float(x) for x in rng.normal(size=37)] for _ in range(4)]
+    polys[0] = [40.0] + [0.0] * 35 + [1.0]                 # 40 + t^36 > 0
+    c = curve_from_homogeneous(polys, (-1.3, 1.1))
+    for t in np.linspace(-1.3, 1.1, 17):
+        ref = np.array([polyval(p, t) for p in polys])
+        assert np.allclose(c.evaluate(t), ref[1:] / ref[0], rtol=1e-12, atol=1e-12)
