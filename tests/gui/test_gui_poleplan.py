@@ -117,12 +117,15 @@ class PolePlanGui(unittest.TestCase):
             info = FreeCADGui.Command.get(name).getInfo()
             self.assertTrue(os.path.isfile(info["pixmap"]), info["pixmap"])
             self.assertFalse(QtGui.QIcon(info["pixmap"]).pixmap(32, 32).isNull())
+        # the workbench lists them (RationalMotion.gui.OPTIONAL_TOOLS) in toolbar and menu
+        self.assertTrue(set(COMMANDS) <= set(FreeCADGui.activeWorkbench().commands))
         bar = FreeCADGui.getMainWindow().findChild(QtGui.QToolBar, "Rational Motion")
-        if bar is not None and "RationalMotion_PolePlan" in getattr(
-                FreeCADGui.activeWorkbench(), "commands", []):
-            texts = [a.text() for a in bar.actions()]
-            for name in COMMANDS:
-                self.assertIn(FreeCADGui.Command.get(name).getInfo()["menuText"], texts)
+        self.assertIsNotNone(bar, "no 'Rational Motion' toolbar")
+        actions = {a.text(): a for a in bar.actions()}
+        for name in COMMANDS:
+            text = FreeCADGui.Command.get(name).getInfo()["menuText"]
+            self.assertIn(text, actions)
+            self.assertFalse(actions[text].icon().isNull(), f"{name}: no icon in the toolbar")
 
     # -- the equiform motion panel --------------------------------------------------------------
     def test_10_equiform_motion_panel(self):
