@@ -101,9 +101,8 @@ def make_motion(doc=None, motion=None, name="Motion", family=None, order=None, k
                          f"{', '.join(family_names())}")
     with transaction(doc, "Create rational motion"):
         obj = doc.addObject("App::FeaturePython", name)
-        proxy = MotionProxy(obj, motion=motion, family=family or CUSTOM, t_range=t_range)
-        if motion is None and (order is not None or klass is not None or family):
-            proxy.set_recipe(obj, family or "generic", order, klass)
+        MotionProxy(obj, motion=motion, family=family or CUSTOM, t_range=t_range, order=order,
+                    klass=klass)
         if fixed_frame is not None:
             obj.FixedFrame = fixed_frame
         _attach_view_provider(obj, "Motion")

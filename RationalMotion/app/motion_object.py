@@ -113,7 +113,7 @@ class MotionProxy(ProxyBase):
     """Proxy of the Motion object (saved files name this class: never rename it)."""
     Type = "Motion"
 
-    def __init__(self, obj, motion=None, family=CUSTOM, t_range=None):
+    def __init__(self, obj, motion=None, family=CUSTOM, t_range=None, order=None, klass=None):
         obj.Proxy = self
         prefs = preferences()
         t0, t1 = t_range if t_range is not None else prefs["t_range"]
@@ -121,10 +121,14 @@ class MotionProxy(ProxyBase):
             self.add_properties(obj)
             obj.TStart, obj.TEnd = float(t0), float(t1)
             obj.PreviewScale = prefs["preview_scale"]
-        if motion is None:
-            self.set_recipe(obj, family if family != CUSTOM else "darboux")
-        else:
+        if motion is not None:
             self.set_motion(obj, motion, family)
+        elif family == CUSTOM and order is None and klass is None:
+            self.set_recipe(obj, "darboux")           # the default motion
+        else:
+            if family == CUSTOM:
+                family = GENERIC
+            self.set_recipe(obj, family, order, klass)
 
     # -- properties ----------------------------------------------------------
     def add_properties(self, obj):

@@ -178,6 +178,12 @@ class MotionPanel(common.TaskPanel):
         f.orderSpin.valueChanged.connect(self.on_order_class)
         f.classSpin.valueChanged.connect(self.on_order_class)
         f.familyCombo.activated.connect(self.on_family)
+        # typing updates the classification at once; the object (and every surface that
+        # depends on it) recomputes when the typing pauses
+        self.push_timer = QtCore.QTimer()
+        self.push_timer.setSingleShot(True)
+        self.push_timer.setInterval(250)
+        self.push_timer.timeout.connect(self.push_coefficients)
         for e in self.edits:
             e.textEdited.connect(self.on_coefficients)
         f.tStartSpin.valueChanged.connect(self.on_range)
@@ -227,8 +233,8 @@ class MotionPanel(common.TaskPanel):
             M = motion_from_texts(self.texts())
             text = f"order m = {M.order}, class k = {M.klass}"
             try:
-                text = describe(self.obj.Proxy.classify(self.obj)) \
-                    if self.obj.Status == STATUS_OK else text
+                if [getattr(self.obj, p) for p in COEFFICIENT_PROPERTIES] == self.texts():
+                    text = describe(self.obj.Proxy.classify(self.obj))
             except Exception:
                 pass
             lab.setText(text)
@@ -260,6 +266,9 @@ class MotionPanel(common.TaskPanel):
         self.apply_recipe(self.form.familyCombo.currentText(), self.form.orderSpin.value(),
                           self.form.classSpin.value())
 
+    def do_reject(self):
+        self.push_timer.stop()
+
     def apply_recipe(self, family, m, k):
         if family == CUSTOM:
             self.obj.Proxy.set_recipe(self.obj, CUSTOM)
@@ -275,6 +284,12 @@ class MotionPanel(common.TaskPanel):
 
     @common.guarded("Editing coefficients")
     def on_coefficients(self, *_):
+        self.update_classification()
+        self.push_timer.start()
+
+    @common.guarded("Editing coefficients")
+    def push_coefficients(self):
+        self.push_timer.stop()
         for e, p in zip(self.edits, COEFFICIENT_PROPERTIES):
             if getattr(self.obj, p) != e.text():
                 setattr(self.obj, p, e.text())
@@ -306,7 +321,7 @@ class MotionPanel(common.TaskPanel):
 
     # -- OK / Cancel -------------------------------------------------------------------
     def do_accept(self):
-        self.on_coefficients()
+        self.push_coefficients()
         if not self.form.tStartSpin.value() < self.form.tEndSpin.value():
             common.message("the range needs t from < t to; fix the range or Cancel", "warning")
             return False

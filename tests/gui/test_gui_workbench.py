@@ -136,6 +136,20 @@ class WorkbenchGui(unittest.TestCase):
         entries = {bytes(e.data()).decode() if hasattr(e, "data") else str(e) for e in entries}
         self.assertTrue({"PreviewSamples", "DefaultTStart", "DefaultTEnd", "PreviewScale",
                          "ShapeMode", "ProgressThreshold"} <= entries, entries)
+        # the page is registered: open Edit > Preferences on it and look for its widgets
+        from PySide import QtCore
+        found = {}
+
+        def inspect_and_close():
+            dlg = QtGui.QApplication.activeModalWidget()
+            if dlg is None:
+                QtCore.QTimer.singleShot(100, inspect_and_close)
+                return
+            found["spin"] = dlg.findChild(QtGui.QSpinBox, "previewSamples") is not None
+            dlg.reject()
+        QtCore.QTimer.singleShot(300, inspect_and_close)
+        FreeCADGui.showPreferences("Rational Motion")
+        self.assertTrue(found.get("spin"), "the Rational Motion preference page did not load")
         from RationalMotion.app.common import preferences, PARAM_PATH
         p = FreeCAD.ParamGet(PARAM_PATH)
         p.SetFloat("DefaultTStart", -2.0)
@@ -170,12 +184,14 @@ class WorkbenchGui(unittest.TestCase):
         # a bad coefficient: shown live, the object says why, OK is refused
         f.d1Edit.setText("1, oops")
         f.d1Edit.textEdited.emit("1, oops")
-        self.assertIn("Invalid", f.classificationLabel.text())
+        self.assertIn("Invalid", f.classificationLabel.text())     # at once
+        process(0.4)                                                # typing paused
         self.assertIn("D1", obj.Status)
         self.assertFalse(p.accept())
         self.assertTrue(any("D1" in t for _, t in self.common.MESSAGES))
         f.d1Edit.setText("0, 1")
         f.d1Edit.textEdited.emit("0, 1")
+        process(0.4)
         self.assertEqual(obj.Status, "OK")
         self.assertTrue(p.accept())
         self.assertFalse(FreeCADGui.Control.activeDialog())
@@ -195,6 +211,7 @@ class WorkbenchGui(unittest.TestCase):
         self.assertIs(p3.obj, obj)
         p3.form.v1Edit.setText("7, 7")
         p3.form.v1Edit.textEdited.emit("7, 7")
+        process(0.4)
         self.assertEqual(obj.V1, "7, 7")
         p3.reject()
         self.assertNotEqual(obj.V1, "7, 7")
