@@ -62,7 +62,7 @@ MAX_MOTIONS = eq.MAX_SYSTEMS
 
 COEFFICIENT_PROPERTIES = ("A", "B", "D")
 
-# a circle whose radius is below this fraction of the plan's size is not drawn
+# arcs and chords shorter than this fraction of the drawing radius are not drawn
 _TINY = 1e-12
 
 
@@ -92,7 +92,7 @@ def parse_complex_number(text, what="coefficient"):
     if "/" in s and re.search(r"[ij]", s):
         raise ValueError(f"{what}: could not read '{s}'; fractions are exact reals only, "
                          "write a complex coefficient with decimals, e.g. 0.5+0.25j")
-    if "divides by zero" in str(real_error) or "not a finite" in str(real_error):
+    if "could not read" not in str(real_error):     # 1/0, inf: the real parser's message
         raise real_error
     raise ValueError(f"{what}: could not read '{s}' as a number; write numbers like 3, -1/2, "
                      "0.25, 1+2j or 0.5j, separated by commas, lowest degree first") from None
