@@ -140,7 +140,7 @@ class CommandAnimate:
             common.message("there is no motion in this document; create one with 'New "
                            "rational motion' first", "warning")
             return
-        common.show_panel(AnimatePanel(objects, motions[0] if motions else None, doc))
+        common.show_panel(lambda: AnimatePanel(objects, motions[0] if motions else None, doc))
 
 
 COMMANDS = ["RationalMotion_Animate"]

@@ -111,7 +111,7 @@ class CommandAxodes:
             if problem:
                 common.message(problem, "warning")
                 return
-        common.show_panel(AxodesPanel(motions[0] if motions else None, doc))
+        common.show_panel(lambda: AxodesPanel(motions[0] if motions else None, doc))
 
 
 COMMANDS = ["RationalMotion_Axodes"]

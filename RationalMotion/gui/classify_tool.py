@@ -61,7 +61,7 @@ class CommandClassify:
             common.message("there is no motion to classify; create one with 'New rational "
                            "motion' or select one", "warning")
             return
-        common.show_panel(ClassifyPanel(motions[0] if motions else None, doc))
+        common.show_panel(lambda: ClassifyPanel(motions[0] if motions else None, doc))
 
 
 COMMANDS = ["RationalMotion_Classify"]

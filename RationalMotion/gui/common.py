@@ -184,10 +184,20 @@ class TaskPanel:
         return True
 
 
-def show_panel(panel):
-    """Show a task panel (closing any other one first)."""
+def show_panel(make_panel):
+    """Build a task panel with ``make_panel()`` and show it.
+
+    An open panel of ours is cancelled first (its transaction aborted) - before the
+    new panel opens its own transaction.  Another workbench's dialog is left alone
+    and the user is told.  Returns the panel, or None.
+    """
     if FreeCADGui.Control.activeDialog():
-        FreeCADGui.Control.closeDialog()
+        current = ACTIVE.get("panel")
+        if current is None:
+            message("another task dialog is open; finish or cancel it first", "warning")
+            return None
+        current.reject()
+    panel = make_panel() if callable(make_panel) else make_panel
     ACTIVE["panel"] = panel
     FreeCADGui.Control.showDialog(panel)
     return panel

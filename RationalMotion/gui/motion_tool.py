@@ -144,7 +144,7 @@ class ViewProviderMotion(common.ViewProviderBase):
     def setEdit(self, vobj, mode=0):
         if mode != 0:
             return None
-        common.show_panel(MotionPanel(vobj.Object))
+        common.show_panel(lambda: MotionPanel(vobj.Object))
         return True
 
     def unsetEdit(self, vobj, mode=0):
@@ -344,7 +344,7 @@ class CommandNewMotion:
 
     @common.guarded("New rational motion")
     def Activated(self):
-        common.show_panel(MotionPanel(doc=FreeCAD.ActiveDocument))
+        common.show_panel(lambda: MotionPanel(doc=FreeCAD.ActiveDocument))
 
 
 COMMANDS = ["RationalMotion_NewMotion"]

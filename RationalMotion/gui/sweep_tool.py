@@ -126,7 +126,7 @@ class CommandSweep:
             common.message("there is no motion in this document; create one with 'New "
                            "rational motion' first", "warning")
             return
-        common.show_panel(SweepPanel(profiles, motions[0] if motions else None, doc))
+        common.show_panel(lambda: SweepPanel(profiles, motions[0] if motions else None, doc))
 
 
 COMMANDS = ["RationalMotion_Sweep"]

@@ -114,7 +114,7 @@ class CommandTrajectory:
             common.message("there is no motion in this document; create one with 'New "
                            "rational motion' first", "warning")
             return
-        common.show_panel(TrajectoryPanel(points, motions[0] if motions else None, doc))
+        common.show_panel(lambda: TrajectoryPanel(points, motions[0] if motions else None, doc))
 
 
 COMMANDS = ["RationalMotion_Trajectory"]

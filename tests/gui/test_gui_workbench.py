@@ -77,6 +77,8 @@ class WorkbenchGui(unittest.TestCase):
         self.common.MESSAGES.clear()
 
     def tearDown(self):
+        if self.common.ACTIVE["panel"] is not None:
+            self.common.ACTIVE["panel"].reject()
         if FreeCADGui.Control.activeDialog():
             FreeCADGui.Control.closeDialog()
         FreeCAD.closeDocument(self.doc.Name)
@@ -96,7 +98,6 @@ class WorkbenchGui(unittest.TestCase):
                 FreeCADGui.Selection.addSelection(item[0], item[1])
             else:
                 FreeCADGui.Selection.addSelection(item)
-        self.common.ACTIVE["panel"] = None
         FreeCADGui.runCommand(name)
         process()
 
@@ -215,6 +216,20 @@ class WorkbenchGui(unittest.TestCase):
         self.assertEqual(obj.V1, "7, 7")
         p3.reject()
         self.assertNotEqual(obj.V1, "7, 7")
+        self.assertNoUnexpected()
+
+    def test_15_second_command_cancels_open_panel(self):
+        m = self.new_motion("darboux")
+        sk = make_sketch(self.doc)
+        self.run_command("RationalMotion_NewMotion")
+        pending = self.panel().obj.Name
+        self.run_command("RationalMotion_Sweep", sk, m)     # while the motion panel is open
+        self.assertIsNone(self.doc.getObject(pending), "the first panel was not cancelled")
+        p = self.panel()
+        self.assertEqual(p.__class__.__name__, "SweepPanel")
+        p.accept()
+        self.assertEqual(self.doc.UndoNames[0], "Create Bewegfläche")
+        self.assertNotIn("Create rational motion", self.doc.UndoNames[:1])
         self.assertNoUnexpected()
 
     # -- Bewegfläche ------------------------------------------------------------------------------
