@@ -253,6 +253,14 @@ class WorkbenchGui(unittest.TestCase):
         self.assertEqual(s.ViewObject.Proxy.__class__.__name__, "ViewProviderMotionSurface")
         self.assertEqual(len(self.doc.UndoNames), n_undo + 1)
         self.assertEqual(self.doc.UndoNames[0], "Create Bewegfläche")
+        name = s.Name
+        self.doc.undo()                                  # one step removes the surface ...
+        self.assertIsNone(self.doc.getObject(name))
+        self.doc.redo()                                  # ... and brings it back, view included
+        s = self.doc.getObject(name)
+        self.assertEqual(s.ViewObject.Proxy.__class__.__name__, "ViewProviderMotionSurface")
+        self.doc.recompute()
+        self.assertEqual(s.Status, "OK")
         # evidence: the surface in the 3D view
         view = FreeCADGui.ActiveDocument.ActiveView
         view.viewIsometric()
