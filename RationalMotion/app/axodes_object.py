@@ -6,9 +6,6 @@ bidegree ``(1, 2k - 2)``.  The fixed cone is shown in the fixed frame; the
 moving cone is carried by the motion to its position at ``Time``, where it
 touches the fixed cone along the instantaneous axis.
 """
-import FreeCAD
-
-import RationalMotion as rm
 from .common import (ProxyBase, add_property, set_status, preferences, transform_surface,
                      STATUS_OK)
 from .motion_object import core_motion, frame
@@ -18,7 +15,6 @@ WHICH = ["both", "fixed", "moving"]
 
 def axode_surfaces(motion_obj, t_range, length, time, which="both"):
     """World-coordinate NurbsSurfaces of the axodes (fixed first)."""
-    import numpy as np
     from RationalMotion import spherical
     M = core_motion(motion_obj)
     fixed, moving = spherical.axodes(M, t_range, length=float(length))

@@ -13,8 +13,6 @@ frame at ``Time`` and the trajectories of the frame's origin and axis tips).
 """
 import functools
 
-import FreeCAD
-
 import RationalMotion as rm
 from . import coefficients as coef
 from .common import (ProxyBase, add_property, set_status, placement_to_rt, rt_to_placement,

@@ -12,8 +12,6 @@ A failed recompute keeps the previous shape and says why in ``Status``.
 import time
 import warnings
 
-import FreeCAD
-
 import RationalMotion as rm
 from .common import (ProxyBase, add_property, set_status, preferences, link_sub_items,
                      linked_shape, transform_curve, transform_surface, flatten, progress,

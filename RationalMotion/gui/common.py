@@ -8,7 +8,7 @@ import traceback
 
 import FreeCAD
 import FreeCADGui
-from PySide import QtCore, QtGui
+from PySide import QtGui
 
 from RationalMotion.app.common import is_motion, proxy_type, STATUS_OK
 

@@ -10,7 +10,7 @@ import numpy as np
 
 import FreeCAD
 import FreeCADGui
-from PySide import QtCore, QtGui
+from PySide import QtCore
 
 from RationalMotion.app import make
 from RationalMotion.app.common import preferences, STATUS_OK

@@ -7,7 +7,6 @@ profile object, all in one undo transaction.
 """
 import FreeCAD
 import FreeCADGui
-from PySide import QtGui
 
 from RationalMotion.app import make
 from RationalMotion.app.common import STATUS_OK, linked_shape

@@ -428,7 +428,6 @@ class WorkbenchGui(unittest.TestCase):
         because a grab of the GL widget is blank under Xvfb.  docs/img/workbench.png
         is a copy of this file.
         """
-        import RationalMotion as rm
         from RationalMotion.app import make
         mw = FreeCADGui.getMainWindow()
         mw.showMaximized()
