@@ -361,6 +361,13 @@ def _sign_on(weight: Poly, t0, t1, what):
     """+1 or -1: the sign of ``weight`` on [t0, t1]; ValueError naming a root."""
     if weight.is_zero:
         raise ValueError(f"{what}: the weight x0(t) vanishes identically")
+    # Bernstein coefficients of one sign prove the sign on the closed interval (the
+    # curve lies in their convex hull); only otherwise isolate the real roots (sympy).
+    bern = power_to_bernstein(weight, t0, t1, max(weight.degree, 1))
+    if all(c > 0 for c in bern):
+        return 1
+    if all(c < 0 for c in bern):
+        return -1
     roots = weight.real_roots_in(t0, t1, closed=True)
     if roots:
         rs = ", ".join(f"t = {r:.15g}" for r in roots)

@@ -50,7 +50,7 @@ import FreeCAD
 from .. import equiform as eq
 from . import coefficients as coef
 from .common import ProxyBase, add_property, set_status, proxy_type, STATUS_OK
-from .make import transaction, VIEW_PROVIDERS
+from .make import transaction, attach_view_provider as _attach_view_provider
 
 __all__ = ["EquiformMotionProxy", "PolePlanProxy", "make_equiform_motion", "make_pole_plan",
            "parse_complex_polynomial", "format_complex_polynomial", "core_equiform",
@@ -609,14 +609,6 @@ class PolePlanProxy(ProxyBase):
 def _document(doc):
     doc = doc if doc is not None else FreeCAD.ActiveDocument
     return doc if doc is not None else FreeCAD.newDocument()
-
-
-def _attach_view_provider(obj, kind):
-    if not FreeCAD.GuiUp:
-        return
-    factory = VIEW_PROVIDERS.get(kind)     # filled by gui/equiform_tool.py
-    if factory is not None and obj.ViewObject is not None:
-        factory(obj.ViewObject)
 
 
 def make_equiform_motion(doc=None, a=(1, 1j), b=(0, 1), name="EquiformMotion",

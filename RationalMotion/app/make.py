@@ -58,12 +58,29 @@ def transaction(doc, name):
             doc.commitTransaction()
 
 
-def _attach_view_provider(obj, kind):
-    if not FreeCAD.GuiUp:
+def attach_view_provider(obj, kind):
+    """Give ``obj`` its RationalMotion view provider when the GUI is up.
+
+    The gui modules register their view providers in ``VIEW_PROVIDERS`` on
+    import.  A macro run in the GUI before the workbench was ever activated
+    finds the registry empty; then the gui package is loaded here, on demand
+    (as Draft's ``make_*`` functions load their view providers), so app/ still
+    has no import-time dependency on gui/.
+    """
+    if not FreeCAD.GuiUp or obj.ViewObject is None:
         return
-    factory = VIEW_PROVIDERS.get(kind)     # None until the workbench was loaded once
-    if factory is not None and obj.ViewObject is not None:
+    if kind not in VIEW_PROVIDERS:
+        import importlib
+        try:
+            importlib.import_module("RationalMotion.gui")
+        except Exception as e:                          # never fail a creation for looks
+            FreeCAD.Console.PrintWarning(f"RationalMotion: no view provider ({e})\n")
+    factory = VIEW_PROVIDERS.get(kind)
+    if factory is not None:
         factory(obj.ViewObject)
+
+
+_attach_view_provider = attach_view_provider
 
 
 def _check_motion(motion_obj):
