@@ -58,6 +58,19 @@ def matrix_bezier_pieces(motion, t_range=None, full=False):
     :func:`~RationalMotion.nurbs.curve_from_homogeneous` (``t = u`` for
     ``u <= 1``, ``t = 1/(2 - u)`` for ``u >= 1``).
     """
+    if t_range is not None and not full:
+        t_range = check_range(t_range)
+    key = (None if t_range is None else tuple(t_range), bool(full))
+    cache = motion.__dict__.setdefault("_bezier_cache", {})
+    if key not in cache:
+        if len(cache) > 32:
+            cache.clear()
+        cache[key] = _matrix_bezier_pieces(motion, t_range, full)
+    breaks, pieces = cache[key]
+    return list(breaks), [list(p) for p in pieces]
+
+
+def _matrix_bezier_pieces(motion, t_range, full):
     m = motion.order
     B = motion.matrix_polynomials()
     if m == 0:
