@@ -273,8 +273,12 @@ class PolePlanGui(unittest.TestCase):
         view.viewTop()
         view.fitAll()
         process(0.2)
-        for path in (os.path.join(ROOT, "out", "poleplan.png"),
-                     os.path.join(ROOT, "docs", "img", "poleplan.png")):
+        # docs/img/poleplan.png is refreshed only on request (RM_UPDATE_DOCS=1), so a
+        # test run never modifies tracked files
+        paths = [os.path.join(ROOT, "out", "poleplan.png")]
+        if os.environ.get("RM_UPDATE_DOCS") == "1":
+            paths.append(os.path.join(ROOT, "docs", "img", "poleplan.png"))
+        for path in paths:
             os.makedirs(os.path.dirname(path), exist_ok=True)
             view.saveImage(path, 1200, 900, "White")
             self.assertGreater(os.path.getsize(path), 10000)
