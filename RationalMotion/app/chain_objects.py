@@ -207,6 +207,11 @@ def format_links(links):
     """
     if isinstance(links, str):
         return [s for s in links.splitlines()]
+    try:
+        links = list(links)
+    except TypeError:
+        raise ValueError(f"links = {links!r} is not a list of (length, rate, phase) triples "
+                         "or of lines 'length, rate, phase'") from None
     out = []
     for j, lk in enumerate(links, start=1):
         if isinstance(lk, str):
@@ -303,13 +308,13 @@ def similar_evolutoid_text(chain):
         k = "beta_1" if r.n == 1 else f"beta_1..beta_{r.n}"
         lines.append(f"c = 1: K({k}) = S e^(i a) K0 for beta_j = {betas} rad; "
                      f"S = {_fmt_complex(r.S)}, a = {_fmt_complex(r.angle)} rad")
-    except (ValueError, np.linalg.LinAlgError, ZeroDivisionError) as e:
+    except Exception as e:          # informative only: never fails the object
         lines.append(f"c = 1: none ({e})")
     try:
         r = ch.point_evolutoids(chain)
         betas = ", ".join(_fmt_complex(b) for b in r.betas)
         lines.append(f"point evolutoids (S = 0): beta_j = {betas} rad")
-    except (ValueError, np.linalg.LinAlgError, ZeroDivisionError) as e:
+    except Exception as e:          # informative only: never fails the object
         lines.append(f"point evolutoids: none ({e})")
     return lines
 
@@ -461,13 +466,15 @@ def jet_evolutoid(curve, betas, t, span):
     """
     betas = [float(b) for b in betas]
     order = 4 * len(betas) + 3          # a step takes 2 orders, a cusp (0/0) 2 more
-    z = _span_jets(curve, _derivative_poles(curve), span, np.asarray(t, float), order)
     levels = []
-    for k, b in enumerate(betas):
-        here = np.stack([z[:, 0].real, z[:, 0].imag], axis=-1)
-        z, cross = _evolutoid_step(z, b)
-        if cross is not None:
-            levels.append((k, cross, here))
+    # NaN marks the coefficients beyond a row's order: arithmetic on them is expected
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        z = _span_jets(curve, _derivative_poles(curve), span, np.asarray(t, float), order)
+        for k, b in enumerate(betas):
+            here = np.stack([z[:, 0].real, z[:, 0].imag], axis=-1)
+            z, cross = _evolutoid_step(z, b)
+            if cross is not None:
+                levels.append((k, cross, here))
     L = float(curve.knots[span + 1] - curve.knots[span])
     pts = np.stack([z[:, 0].real, z[:, 0].imag], axis=-1)
     tan = np.stack([z[:, 1].real, z[:, 1].imag], axis=-1) / L
@@ -604,7 +611,14 @@ def fit_evolutoid(curve, betas, tolerance=DEFAULT_TOLERANCE, start=16, max_sampl
 # the ChainEnvelope object
 def _envelope_edge(chain, phi_range):
     """(Part.Edge, NurbsCurve) of the exact envelope; ValueError with the core's reason."""
+    import Part
     from . import part
+    top = Part.BSplineCurve().MaxDegree
+    if chain.degree > top:
+        raise ValueError(f"the exact envelope has degree {chain.degree}, above {top}, the "
+                         "highest B-spline degree of OCC (FreeCAD's geometry kernel); lower it "
+                         "(degree = 2 N (1 + max|rate - 1|), N the common denominator of the "
+                         "rates)")
     curve = chain.envelope_curve(phi_range)
     edge = part.to_edge(curve)
     if not edge.isValid():
@@ -742,6 +756,9 @@ def evolutoid_source(obj):
             continue
         break
     if is_chain_envelope(src):
+        if src.Status != STATUS_OK:          # recomputed before us: its reason is current
+            why = src.Status.split("Invalid: ", 1)[-1].split("; keeping the previous")[0]
+            raise ValueError(f"source '{src.Label}' is invalid: {why}")
         try:
             chain, rng = core_chain(src)
             chain.degree            # the envelope must be a curve, not a point
