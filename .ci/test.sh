@@ -141,6 +141,13 @@ run_fc_modules() {  # run_fc_modules PART DIR MODULE...   (uses FCRUN)
         say "$part: $mod"
         run_logged "$LOGS/$part-$mod.log" "${FCRUN[@]}" -P "$dir" -t "$mod" -M "$ROOT"
         unittest_counts "$LOGS/$part-$mod.log"
+        if [ "$part" = fc-core ] && [ "$RC" -eq 0 ]; then
+            # count the pytest tests that ran inside FreeCAD, not the one wrapping test
+            local inner
+            inner=$(grep -oE "core suite in FreeCAD's Python [^:]*: [0-9]+ passed" \
+                    "$LOGS/$part-$mod.log" | tail -n 1 | grep -oE '[0-9]+ passed' | grep -oE '[0-9]+')
+            [ -n "$inner" ] && P=$inner
+        fi
         if [ "$RC" -ne 0 ] || [ "$P" -eq 0 ] || ! grep -qE '^OK' "$LOGS/$part-$mod.log"; then
             bad=1
             notes+=("$mod: exit $RC, $P passed, $F failed")
