@@ -256,7 +256,8 @@ def main():
                  str(sum(pole_count(f) for f in faces))))
     rows.append(("200-edge profile, Darboux, t in [-1, 2]", "ours: + sew into one shell",
                  f"{(t_conv + t_sweep + t_shell) * 1e3:.1f}",
-                 f"closed={shell.isClosed()}, faces={len(shell.Faces)}", "-"))
+                 f"{len(shell.Shells) if shell.ShapeType == 'Compound' else 1} shell, "
+                 f"{len(shell.Faces)} faces", "-"))
     lo = bench_loft(M, wire, (-1, 2), 16, {"faces": faces, "ref": ref, "size": size})
     progress(f"200 edges: loft {lo}")
     rows.append(("200-edge profile, Darboux, t in [-1, 2]", "loft N=16",
