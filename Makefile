@@ -44,8 +44,8 @@ test-ocp:
 demo: deps-fc
 	@mkdir -p $(OUT)
 	@rm -f $(OUT)/demo.FCStd $(OUT)/demo.step $(OUT)/demo.png
-	cd $(ROOT) && RM_DEMO_OUT=$(OUT) RM_DEMO_STAGE=build freecadcmd resources/examples/demo.py
-	cd $(ROOT) && RM_DEMO_OUT=$(OUT) RM_DEMO_STAGE=render $(XVFB) freecad resources/examples/demo.py
+	cd $(ROOT) && RM_DEMO_OUT=$(OUT) RM_DEMO_STAGE=build timeout 600 freecadcmd resources/examples/demo.py -M $(ROOT)
+	cd $(ROOT) && RM_DEMO_OUT=$(OUT) RM_DEMO_STAGE=render timeout 300 $(XVFB) freecad resources/examples/demo.py -M $(ROOT)
 	@ok=1; for f in demo.FCStd demo.step demo.png; do \
 	  if [ -s $(OUT)/$$f ]; then echo "wrote $(OUT)/$$f ($$(stat -c %s $(OUT)/$$f) bytes)"; \
 	  else echo "MISSING $(OUT)/$$f"; ok=0; fi; done; [ $$ok -eq 1 ]
