@@ -427,6 +427,9 @@ class ExactFaces(unittest.TestCase):
                                     for t in ts])
                     size = np.ptp(ref.reshape(-1, 3), axis=0).max()
                     err = np.abs(got - ref).max() / size
+                    # and the package's own route, motion.apply(profile.evaluate(v), t)
+                    app = np.array([M.apply(curve.evaluate(vs), t) for t in ts])
+                    err = max(err, np.abs(got - app).max() / size)
                     self.assertLessEqual(err, 1e-10, f"{mname}/{pname}: {err:.3g}")
                     if err > worst[0]:
                         worst = (err, f"{mname}/{pname}")
