@@ -171,10 +171,7 @@ def surface_from_bspline(bs) -> NurbsSurface:
     """
     if bs.IsUPeriodic() or bs.IsVPeriodic():
         u0, u1, v0, v1 = bs.Bounds()
-        bs = bs.Copy()
-        o = _ocp()
-        bs = o.Geom.Geom_BSplineSurface.DownCast(bs) if hasattr(
-            o.Geom.Geom_BSplineSurface, "DownCast") else bs
+        bs = bs.Copy()                 # OCP hands back the derived type, no DownCast needed
         if bs.IsUPeriodic():
             bs.SetUNotPeriodic()
         if bs.IsVPeriodic():
