@@ -107,12 +107,14 @@ def _matrix_bezier_pieces(motion, t_range, full):
     return breaks, pieces
 
 
-def _is_straight(curve: NurbsCurve):
-    P = curve.poles - curve.poles[0]
+def _is_straight(curves):
+    """Do all control points of all curves lie on one line (the whole profile straight)?"""
+    poles = np.concatenate([c.poles for c in curves])
+    P = poles - poles[0]
     if len(P) < 2:
         return True
     s = np.linalg.svd(P, compute_uv=False)
-    scale = max(np.abs(curve.poles).max(), 1e-300)
+    scale = max(np.abs(poles).max(), 1e-300)
     return s.size < 2 or s[1] <= 1e-12 * max(s[0], scale)
 
 
@@ -133,9 +135,10 @@ def sweep(motion, profile, t_range=None, full=False):
 
     Returns ``NurbsSurface`` (or a list), of bidegree ``(m, profile degree)``,
     with ``surface.evaluate(t, v) == motion.apply(profile.evaluate(v), t)``.
-    A straight-line profile is swept too, with a
+    A straight-line profile (all its curves on one line) is swept too, with a
     :class:`StraightProfileWarning` (Folgerung 8 excludes it: the surface is a
-    ruled surface whose t-lines need not be the only congruent family).
+    ruled surface whose t-lines need not be the only congruent family); a
+    polygon of several straight edges is not a straight profile.
     """
     from .motion import Motion
     if not isinstance(motion, Motion):
@@ -165,12 +168,12 @@ def sweep(motion, profile, t_range=None, full=False):
     exact_B = all(is_exact_number(x) for Bi in mats for row in Bi for x in row)
     Bf = np.array([[[float(x) for x in row] for row in Bi] for Bi in mats])   # (nu, 4, 4)
     out = []
+    if _is_straight(curves):
+        warnings.warn("the profile is a straight line segment: Folgerung 8 (seed 000) "
+                      "excludes lines (their t-lines are not the only congruent family); "
+                      "the surface is swept all the same", StraightProfileWarning,
+                      stacklevel=2)
     for curve in curves:
-        if _is_straight(curve):
-            warnings.warn("the profile is a straight line segment: Folgerung 8 (seed 000) "
-                          "excludes lines (their t-lines are not the only congruent family); "
-                          "the surface is swept all the same", StraightProfileWarning,
-                          stacklevel=2)
         exact_h = None
         if exact_B and curve.exact_homogeneous is not None and \
                 all(is_exact_number(x) for h in curve.exact_homogeneous for x in h):

@@ -179,3 +179,8 @@ def test_straight_profile_warns_and_still_sweeps():
     with pytest.warns(StraightProfileWarning, match="Folgerung 8"):
         S = rm.sweep(M, PROFILES["line"], t_range=(0, 1))
     assert _deviation(M, PROFILES["line"], S, (0, 1)) <= 1e-12
+    # a polygon of straight edges is not a straight profile: no warning
+    other = profiles.line((1.0, -0.5, 0.8), (0.0, 2.0, 0.0))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", StraightProfileWarning)
+        rm.sweep(M, [PROFILES["line"], other], t_range=(0, 1))

@@ -533,26 +533,13 @@ def sweep_shape(motion, profile, t_range=None, full=False, mode="faces", strict=
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         surfaces = rm.sweep(motion, curves, **kw)
-    # rm.sweep warns per straight curve; Folgerung 8 concerns the whole profile, so a
-    # polygon's straight edges are no reason to warn
-    straight = _is_straight_profile(curves)
     seen = set()
     for w in caught:
-        if issubclass(w.category, StraightProfileWarning) and not straight:
-            continue
         if str(w.message) not in seen:
             seen.add(str(w.message))
             warnings.warn(w.message, w.category, stacklevel=2)
             _console_warning(str(w.message))
     return to_shape(surfaces, mode=mode)
-
-
-def _is_straight_profile(curves):
-    """All poles of all curves on one line (then the whole profile is a line segment)."""
-    pts = np.concatenate([c.poles for c in curves])
-    pts = pts - pts.mean(axis=0)
-    sv = np.linalg.svd(pts, compute_uv=False)
-    return len(sv) < 2 or sv[1] <= 1e-12 * max(sv[0], 1e-300)
 
 
 # ---------------------------------------------------------------------------
