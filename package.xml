@@ -5,14 +5,14 @@
   <version>0.1.0</version>
   <date>2026-12-13</date>
   <maintainer email="maintainers@users.noreply.github.com">RationalMotion maintainers</maintainer>
-  <license>LGPL-2.1-or-later</license>
+  <license file="LICENSE">MIT</license>
   <!-- repository addresses: replace with the published repository -->
   <url type="repository" branch="main">https://github.com/rationalmotion/RationalMotion</url>
   <url type="readme">https://github.com/rationalmotion/RationalMotion/blob/main/README.md</url>
   <icon>icons/RationalMotion.svg</icon>
   <freecadmin>0.20</freecadmin>
   <depend type="python">numpy</depend>
-  <depend type="python" optional="true">sympy</depend>
+  <depend type="python">sympy</depend>
   <tag>kinematics</tag>
   <tag>NURBS</tag>
   <tag>motion</tag>
@@ -26,6 +26,7 @@
       <icon>icons/RationalMotion.svg</icon>
       <freecadmin>0.20</freecadmin>
       <depend type="python">numpy</depend>
+      <depend type="python">sympy</depend>
     </workbench>
   </content>
 </package>
