@@ -56,8 +56,11 @@ def bench_construction():
         tf = median_time(lambda: rm.Motion(d=df, v0=v0f, v=vf), repeat=5)
         circle = rm.profiles.circle()
         Me, Mf = rm.Motion(d=de, v0=v0e, v=ve), rm.Motion(d=df, v0=v0f, v=vf)
-        se = median_time(lambda: rm.sweep(Me, circle, t_range=(0, 1)), repeat=5)
-        sf = median_time(lambda: rm.sweep(Mf, circle, t_range=(0, 1)), repeat=5)
+        def fresh_sweep(M):
+            M.__dict__.pop("_bezier_cache", None)     # time the Bernstein conversion too
+            rm.sweep(M, circle, t_range=(0, 1))
+        se = median_time(lambda: fresh_sweep(Me), repeat=5)
+        sf = median_time(lambda: fresh_sweep(Mf), repeat=5)
         rows.append((m, k, te, tf, se, sf))
     return rows
 
