@@ -69,6 +69,33 @@ def _alive(obj):
         return False
 
 
+def _doc_alive(doc):
+    """False once the document was closed (its Python object then raises on access)."""
+    try:
+        return doc is not None and FreeCAD.listDocuments().get(doc.Name) is doc
+    except Exception:
+        return False
+
+
+class _DocumentPanel(_TaskPanel):
+    """A creating/editing panel that survives the closing of its document under it."""
+
+    def accept(self):
+        if not _doc_alive(self.doc):
+            return self._forget()
+        return super().accept()
+
+    def reject(self):
+        if not _doc_alive(self.doc):
+            return self._forget()
+        return super().reject()
+
+    def _forget(self):
+        self._open = False              # the transaction went with the document
+        self.close()
+        return True
+
+
 def _red(label, text, error):
     label.setText(text)
     label.setStyleSheet("color: #c00000" if error else "")
@@ -136,7 +163,7 @@ if FreeCAD.GuiUp:
 
 # ---------------------------------------------------------------------------
 # task panel: the chain envelope
-class ChainEnvelopePanel(_TaskPanel):
+class ChainEnvelopePanel(_DocumentPanel):
     """The link table, offset and phi range; degree, period, status live."""
     ui_file = "chain_envelope.ui"
 
@@ -198,7 +225,7 @@ class ChainEnvelopePanel(_TaskPanel):
 
     @_guarded("Editing the links")
     def on_links(self, *_):
-        if self._loading:
+        if self._loading or not _doc_alive(self.doc):
             return
         lines = self.table_lines()
         if list(self.obj.Links) != lines:
@@ -229,7 +256,7 @@ class ChainEnvelopePanel(_TaskPanel):
     # -- offset and range -------------------------------------------------------------
     @_guarded("Changing the offset or the range")
     def on_range(self, *_):
-        if self._loading:
+        if self._loading or not _doc_alive(self.doc):
             return
         f, o = self.form, self.obj
         whole = f.wholeCheck.isChecked()
@@ -297,7 +324,7 @@ def _source_text(obj):
     return f"{src.Label}{'.' + ', '.join(subs) if subs else ''} ({kind})"
 
 
-class EvolutoidPanel(_TaskPanel):
+class EvolutoidPanel(_DocumentPanel):
     """beta (degrees) and the iterations; exact/approximated and the status live."""
     ui_file = "evolutoid.ui"
 
@@ -319,6 +346,8 @@ class EvolutoidPanel(_TaskPanel):
 
     @_guarded("Changing beta")
     def on_angle(self, *_):
+        if not _doc_alive(self.doc):
+            return
         f, o = self.form, self.obj
         o.Beta = f.betaSpin.value()
         o.Iterations = f.iterationsSpin.value()
@@ -508,7 +537,7 @@ class AnimateChainPanel(_TaskPanel):
 
     def envelope(self):
         f = self.form
-        if self.doc is None or self.doc.Name not in FreeCAD.listDocuments():
+        if not _doc_alive(self.doc):
             return None                 # the document was closed under the panel
         name = f.chainCombo.itemData(f.chainCombo.currentIndex()) if f.chainCombo.count() \
             else None
@@ -583,6 +612,10 @@ class AnimateChainPanel(_TaskPanel):
 
     @_guarded("Animating the chain")
     def tick(self):
+        if not _doc_alive(self.doc):    # closed under the panel: stop and go away
+            self.stop()
+            self.close()
+            return
         env = self.envelope()
         if self.chain is None or not _alive(env):
             self.form.playButton.setChecked(False)

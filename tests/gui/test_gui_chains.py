@@ -17,6 +17,7 @@ import sys
 import tempfile
 import time
 import unittest
+from fractions import Fraction
 
 import FreeCAD
 import FreeCADGui
@@ -373,6 +374,43 @@ class ChainGui(unittest.TestCase):
             self.assertTrue(any("no chain envelope" in t for _, t in self.common.MESSAGES))
         finally:
             FreeCAD.closeDocument(other.Name)
+            FreeCAD.setActiveDocument(self.doc.Name)
+        self.assertNoUnexpected()
+
+    def test_35_objects_or_documents_vanish_under_the_panels(self):
+        # the envelope deleted while the animation plays: it stops, the evolutoid says why
+        env = self.co.make_chain_envelope(self.doc, [(1, -1, 0)])
+        ev = self.co.make_evolutoid(self.doc, env, math.pi / 2)
+        self.run_command("RationalMotion_AnimateChain", env)
+        p = self.panel()
+        p.form.playButton.setChecked(True)
+        process(0.15)
+        self.doc.removeObject(env.Name)
+        self.doc.recompute()
+        process(0.2)
+        self.assertFalse(p.form.playButton.isChecked())
+        self.assertIn("no Source", ev.Status)
+        p.reject()
+        process()
+        self.assertFalse(FreeCADGui.Control.activeDialog())
+        # documents closed under a playing animation and under an open envelope panel
+        for command in ("RationalMotion_AnimateChain", "RationalMotion_ChainEnvelope"):
+            other = FreeCAD.newDocument("ChainGuiGone")
+            self.co.make_chain_envelope(other, [(1, Fraction(4, 3), 0)])
+            env2 = other.getObject("ChainEnvelope")
+            self.run_command(command, env2)
+            p2 = self.panel()
+            if command == "RationalMotion_AnimateChain":
+                p2.form.playButton.setChecked(True)
+                process(0.15)
+            FreeCAD.closeDocument(other.Name)
+            process(0.2)
+            if FreeCADGui.Control.activeDialog():
+                self.assertTrue(p2.reject())
+            process()
+            self.assertFalse(FreeCADGui.Control.activeDialog())
+            if command == "RationalMotion_AnimateChain":
+                self.assertFalse(p2.timer.isActive())
             FreeCAD.setActiveDocument(self.doc.Name)
         self.assertNoUnexpected()
 
