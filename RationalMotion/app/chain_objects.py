@@ -73,7 +73,7 @@ import FreeCAD
 from .. import chains as ch
 from . import coefficients as coef
 from .common import (ProxyBase, add_property, set_status, proxy_type, linked_shape,
-                     container_placement, placement_to_rt, transform_curve, STATUS_OK)
+                     container_placement, transform_curve, STATUS_OK)
 from .make import transaction, VIEW_PROVIDERS
 
 __all__ = ["ChainEnvelopeProxy", "EvolutoidProxy", "make_chain_envelope", "make_evolutoid",

@@ -218,7 +218,7 @@ class ChainGui(unittest.TestCase):
         self.assertEqual(obj.Degree, 6)
         self.assertNoUnexpected()
 
-    # -- the evolutoid panel ------------------------------------------------------------------------
+    # -- the evolutoid panel ----------------------------------------------------------------------
     def test_20_evolutoid_panel(self):
         env = self.co.make_chain_envelope(self.doc, [(1, -1, 0)])
         n_undo = len(self.doc.UndoNames)
@@ -288,7 +288,7 @@ class ChainGui(unittest.TestCase):
         self.assertAlmostEqual(ev.Beta.Value, 90.0)
         self.assertNoUnexpected()
 
-    # -- the animation ------------------------------------------------------------------------------
+    # -- the animation ----------------------------------------------------------------------------
     def test_30_animation_leaves_nothing_behind(self):
         links = [(1, -1, 0), (0.25, 3, 0.5)]
         env = self.co.make_chain_envelope(self.doc, links, offset=0.3)
@@ -414,7 +414,7 @@ class ChainGui(unittest.TestCase):
             FreeCAD.setActiveDocument(self.doc.Name)
         self.assertNoUnexpected()
 
-    # -- the picture --------------------------------------------------------------------------------
+    # -- the picture ------------------------------------------------------------------------------
     def test_40_picture(self):
         env = self.co.make_chain_envelope(self.doc, PICTURE_LINKS)
         ev = self.co.make_evolutoid(self.doc, env, math.pi / 2)
