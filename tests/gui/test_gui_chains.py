@@ -12,10 +12,6 @@ RM_UPDATE_DOCS=1, so that a test run never modifies tracked files).
 """
 import math
 import os
-import shutil
-import sys
-import tempfile
-import time
 import unittest
 from fractions import Fraction
 
@@ -23,12 +19,9 @@ import FreeCAD
 import FreeCADGui
 from PySide import QtGui
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-if ROOT not in sys.path:
-    sys.path.insert(0, ROOT)
+import numpy as np
 
-import numpy as np                                                   # noqa: E402
+from guitest import GuiHarness, ROOT, HERE, process, report_text  # noqa: F401
 
 COMMANDS = ["RationalMotion_ChainEnvelope", "RationalMotion_Evolutoid",
             "RationalMotion_AnimateChain"]
@@ -37,81 +30,35 @@ COMMANDS = ["RationalMotion_ChainEnvelope", "RationalMotion_Evolutoid",
 PICTURE_LINKS = ["1, -1, 0"]
 
 
-def process(seconds=0.0):
-    end = time.monotonic() + seconds
-    while True:
-        QtGui.QApplication.processEvents()
-        if time.monotonic() >= end:
-            break
-        time.sleep(0.01)
-
-
-def report_text():
-    w = FreeCADGui.getMainWindow().findChild(QtGui.QTextEdit, "Report view")
-    return w.toPlainText() if w is not None else ""
-
-
 def coords(node):
     return np.array([tuple(node.point[i]) for i in range(node.point.getNum())])
 
 
-class ChainGui(unittest.TestCase):
+class ChainGui(GuiHarness, unittest.TestCase):
+    DOC_NAME = "ChainGui"
+    TMP_PREFIX = "rm_gui_chains_"
+
     @classmethod
     def setUpClass(cls):
-        FreeCADGui.activateWorkbench("RationalMotionWorkbench")
-        from RationalMotion.gui import common, chain_tool
+        super().setUpClass()
+        from RationalMotion.gui import chain_tool
         from RationalMotion.app import chain_objects
         from RationalMotion import chains
-        cls.common, cls.tool, cls.co, cls.ch = common, chain_tool, chain_objects, chains
-        common.DIALOGS = False
-        cls.report_start = len(report_text())
-        cls.tmp = tempfile.mkdtemp(prefix="rm_gui_chains_")
+        cls.tool, cls.co, cls.ch = chain_tool, chain_objects, chains
 
-    @classmethod
-    def tearDownClass(cls):
-        shutil.rmtree(cls.tmp, ignore_errors=True)
-
-    def setUp(self):
-        self.doc = FreeCAD.newDocument("ChainGui")
-        FreeCADGui.Selection.clearSelection()
-        self.common.MESSAGES.clear()
-
-    def tearDown(self):
+    def close_task_dialog(self):
         if FreeCADGui.Control.activeDialog():
             panel = self.common.ACTIVE["panel"]
             if panel is not None:
                 panel.reject()
             else:
                 FreeCADGui.Control.closeDialog()
-        FreeCAD.closeDocument(self.doc.Name)
-        process()
 
-    # -- helpers ----------------------------------------------------------------------------
-    def panel(self):
-        p = self.common.ACTIVE["panel"]
-        self.assertIsNotNone(p, "the command showed no task panel")
-        self.assertTrue(FreeCADGui.Control.activeDialog())
-        return p
-
-    def run_command(self, name, *selection):
-        FreeCADGui.Selection.clearSelection()
-        for item in selection:
-            if isinstance(item, tuple):
-                FreeCADGui.Selection.addSelection(item[0], item[1])
-            else:
-                FreeCADGui.Selection.addSelection(item)
-        self.common.ACTIVE["panel"] = None
-        FreeCADGui.runCommand(name)
-        process()
-
+    # -- helpers (panel, run_command, assertNoUnexpected: guitest.GuiHarness) -------------------
     def set_cell(self, panel, row, col, text):
         item = panel.form.linkTable.item(row, col)
         item.setText(text)                       # emits itemChanged
         process()
-
-    def assertNoUnexpected(self):
-        bad = [t for lvl, t in self.common.MESSAGES if " failed: " in t]
-        self.assertEqual(bad, [], "an unexpected exception reached the user")
 
     # -- registration -----------------------------------------------------------------------------
     def test_00_commands_with_icons(self):
@@ -456,11 +403,6 @@ class ChainGui(unittest.TestCase):
         self.doc.recompute()
         self.assertEqual((env.Status, ev.Status), ("OK", "OK"))
         self.assertEqual(ev.Degree, 4)
-
-    def test_99_report_view_has_no_traceback(self):
-        text = report_text()[self.report_start:]
-        self.assertNotIn("Traceback", text)
-        self.assertNotIn("Exception", text)
 
 
 if __name__ == "__main__":

@@ -10,38 +10,17 @@ are driven through their widgets and accepted.  Modal message boxes are off
 and docs/img/poleplan.png.
 """
 import os
-import shutil
-import sys
-import tempfile
-import time
 import unittest
 
 import FreeCAD
 import FreeCADGui
 from PySide import QtCore, QtGui
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-if ROOT not in sys.path:
-    sys.path.insert(0, ROOT)
+from guitest import GuiHarness, ROOT, HERE, process, report_text  # noqa: F401
 
 COMMANDS = ["RationalMotion_EquiformMotion", "RationalMotion_PolePlan"]
 # the motions of the picture (and of docs/poleplan.md): z = a(t) z' + b(t)
 MOTIONS = [("1, -1.5-1j", "-0.5+2j, 1+2j"), ("1, 0.5j", "-0.5j, 2+2j"), ("1, -1+1j", "-1, -1+2j")]
-
-
-def process(seconds=0.0):
-    end = time.monotonic() + seconds
-    while True:
-        QtGui.QApplication.processEvents()
-        if time.monotonic() >= end:
-            break
-        time.sleep(0.01)
-
-
-def report_text():
-    w = FreeCADGui.getMainWindow().findChild(QtGui.QTextEdit, "Report view")
-    return w.toPlainText() if w is not None else ""
 
 
 def count_nodes(node, type_name):
@@ -55,47 +34,18 @@ def count_nodes(node, type_name):
     return sa.getPaths().getLength()
 
 
-class PolePlanGui(unittest.TestCase):
+class PolePlanGui(GuiHarness, unittest.TestCase):
+    DOC_NAME = "PolePlanGui"
+    TMP_PREFIX = "rm_gui_poleplan_"
+
     @classmethod
     def setUpClass(cls):
-        FreeCADGui.activateWorkbench("RationalMotionWorkbench")
-        from RationalMotion.gui import common, equiform_tool
+        super().setUpClass()
+        from RationalMotion.gui import equiform_tool
         from RationalMotion.app import equiform_objects
-        cls.common, cls.tool, cls.eo = common, equiform_tool, equiform_objects
-        common.DIALOGS = False
-        cls.report_start = len(report_text())
-        cls.tmp = tempfile.mkdtemp(prefix="rm_gui_poleplan_")
+        cls.tool, cls.eo = equiform_tool, equiform_objects
 
-    @classmethod
-    def tearDownClass(cls):
-        shutil.rmtree(cls.tmp, ignore_errors=True)
-
-    def setUp(self):
-        self.doc = FreeCAD.newDocument("PolePlanGui")
-        FreeCADGui.Selection.clearSelection()
-        self.common.MESSAGES.clear()
-
-    def tearDown(self):
-        if FreeCADGui.Control.activeDialog():
-            FreeCADGui.Control.closeDialog()
-        FreeCAD.closeDocument(self.doc.Name)
-        process()
-
-    # -- helpers ----------------------------------------------------------------------------
-    def panel(self):
-        p = self.common.ACTIVE["panel"]
-        self.assertIsNotNone(p, "the command showed no task panel")
-        self.assertTrue(FreeCADGui.Control.activeDialog())
-        return p
-
-    def run_command(self, name, *selection):
-        FreeCADGui.Selection.clearSelection()
-        for obj in selection:
-            FreeCADGui.Selection.addSelection(obj)
-        self.common.ACTIVE["panel"] = None
-        FreeCADGui.runCommand(name)
-        process()
-
+    # -- helpers (panel, run_command, assertNoUnexpected: guitest.GuiHarness) -------------------
     def motions(self, specs=MOTIONS):
         return [self.eo.make_equiform_motion(self.doc, a, b, name=f"M{k}")
                 for k, (a, b) in enumerate(specs, start=1)]
@@ -104,10 +54,6 @@ class PolePlanGui(unittest.TestCase):
         edit.setText(text)
         edit.textEdited.emit(text)
         process()
-
-    def assertNoUnexpected(self):
-        bad = [t for lvl, t in self.common.MESSAGES if " failed: " in t]
-        self.assertEqual(bad, [], "an unexpected exception reached the user")
 
     # -- registration -----------------------------------------------------------------------------
     def test_00_commands_with_icons(self):
@@ -358,11 +304,6 @@ class PolePlanGui(unittest.TestCase):
         self.assertEqual(plan.Status, "OK")
         process(0.05)
         self.assertEqual(count_nodes(vp.labels, "SoText2"), len(plan.Labels))
-
-    def test_99_report_view_has_no_traceback(self):
-        text = report_text()[self.report_start:]
-        self.assertNotIn("Traceback", text)
-        self.assertNotIn("Exception", text)
 
 
 if __name__ == "__main__":

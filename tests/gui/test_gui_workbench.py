@@ -10,9 +10,7 @@ the Report view and ``common.MESSAGES``.  A screenshot of a Bewegfläche is
 saved to out/gui/ as evidence.
 """
 import os
-import sys
 import tempfile
-import time
 import unittest
 
 import FreeCAD
@@ -21,30 +19,13 @@ import Part
 import Sketcher
 from PySide import QtGui
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
+from guitest import GuiHarness, ROOT, HERE, process, report_text  # noqa: F401
+
 OUT = os.path.join(ROOT, "out", "gui")
-if ROOT not in sys.path:
-    sys.path.insert(0, ROOT)
 
 V = FreeCAD.Vector
 COMMANDS = ["RationalMotion_NewMotion", "RationalMotion_Sweep", "RationalMotion_Trajectory",
             "RationalMotion_Classify", "RationalMotion_Animate", "RationalMotion_Axodes"]
-
-
-def process(seconds=0.0):
-    end = time.monotonic() + seconds
-    while True:
-        QtGui.QApplication.processEvents()
-        if time.monotonic() >= end:
-            break
-        time.sleep(0.01)
-
-
-def report_text():
-    mw = FreeCADGui.getMainWindow()
-    w = mw.findChild(QtGui.QTextEdit, "Report view")
-    return w.toPlainText() if w is not None else ""
 
 
 def same_placement(a, b, tol):
@@ -61,53 +42,24 @@ def make_sketch(doc, name="Profile"):
     return sk
 
 
-class WorkbenchGui(unittest.TestCase):
+class WorkbenchGui(GuiHarness, unittest.TestCase):
+    DOC_NAME = "RMGui"
+    RESET_PANEL = False         # run_command leaves common.ACTIVE["panel"] as it is
+
     @classmethod
     def setUpClass(cls):
-        FreeCADGui.activateWorkbench("RationalMotionWorkbench")
-        from RationalMotion.gui import common
-        cls.common = common
-        common.DIALOGS = False
-        cls.report_start = len(report_text())
+        super().setUpClass()
         os.makedirs(OUT, exist_ok=True)
 
-    def setUp(self):
-        self.doc = FreeCAD.newDocument("RMGui")
-        FreeCADGui.Selection.clearSelection()
-        self.common.MESSAGES.clear()
-
-    def tearDown(self):
+    def close_task_dialog(self):
         if self.common.ACTIVE["panel"] is not None:
             self.common.ACTIVE["panel"].reject()
-        if FreeCADGui.Control.activeDialog():
-            FreeCADGui.Control.closeDialog()
-        FreeCAD.closeDocument(self.doc.Name)
-        process()
+        super().close_task_dialog()
 
-    # -- helpers ---------------------------------------------------------------------------
-    def panel(self):
-        p = self.common.ACTIVE["panel"]
-        self.assertIsNotNone(p, "the command showed no task panel")
-        self.assertTrue(FreeCADGui.Control.activeDialog())
-        return p
-
-    def run_command(self, name, *selection):
-        FreeCADGui.Selection.clearSelection()
-        for item in selection:
-            if isinstance(item, tuple):
-                FreeCADGui.Selection.addSelection(item[0], item[1])
-            else:
-                FreeCADGui.Selection.addSelection(item)
-        FreeCADGui.runCommand(name)
-        process()
-
+    # -- helpers (panel, run_command, assertNoUnexpected: guitest.GuiHarness) -------------------
     def new_motion(self, family="darboux"):
         from RationalMotion.app import make
         return make.make_motion(self.doc, family)
-
-    def assertNoUnexpected(self):
-        bad = [t for lvl, t in self.common.MESSAGES if " failed: " in t]
-        self.assertEqual(bad, [], "an unexpected exception reached the user")
 
     # -- the workbench -------------------------------------------------------------------------
     def test_00_workbench_and_icons(self):
@@ -469,12 +421,6 @@ class WorkbenchGui(unittest.TestCase):
         self.assertTrue(shot.save(path))
         self.assertGreater(os.path.getsize(path), 20000)
         self.panel().reject()
-
-    # -- finally ---------------------------------------------------------------------------------
-    def test_99_report_view_has_no_traceback(self):
-        text = report_text()[self.report_start:]
-        self.assertNotIn("Traceback", text)
-        self.assertNotIn("Exception", text)
 
 
 if __name__ == "__main__":

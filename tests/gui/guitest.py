@@ -1,0 +1,102 @@
+"""The shared harness of the GUI suites (tests/gui/test_gui_*.py), run in the real GUI.
+
+``GuiHarness`` is a mixin for ``unittest.TestCase`` (not a test case itself, so that
+loading a suite module by name finds no extra tests): it activates the workbench,
+switches modal message boxes off (``common.DIALOGS = False``), opens a fresh document
+per test and closes it with any task dialog left open, drives commands with a real
+selection (Gui.Selection) and checks at the end that no traceback reached the Report
+view.  The suites say what differs through class attributes and ``close_task_dialog``.
+"""
+import os
+import shutil
+import sys
+import tempfile
+import time
+
+import FreeCAD
+import FreeCADGui
+from PySide import QtGui
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+if ROOT not in sys.path:
+    sys.path.insert(0, ROOT)
+
+
+def process(seconds=0.0):
+    end = time.monotonic() + seconds
+    while True:
+        QtGui.QApplication.processEvents()
+        if time.monotonic() >= end:
+            break
+        time.sleep(0.01)
+
+
+def report_text():
+    w = FreeCADGui.getMainWindow().findChild(QtGui.QTextEdit, "Report view")
+    return w.toPlainText() if w is not None else ""
+
+
+class GuiHarness:
+    DOC_NAME = "GuiTest"        # the document each test opens
+    TMP_PREFIX = None           # a temporary directory cls.tmp for the class, if set
+    RESET_PANEL = True          # run_command forgets the last panel before it runs
+
+    @classmethod
+    def setUpClass(cls):
+        FreeCADGui.activateWorkbench("RationalMotionWorkbench")
+        from RationalMotion.gui import common
+        cls.common = common
+        common.DIALOGS = False
+        cls.report_start = len(report_text())
+        if cls.TMP_PREFIX:
+            cls.tmp = tempfile.mkdtemp(prefix=cls.TMP_PREFIX)
+
+    @classmethod
+    def tearDownClass(cls):
+        if cls.TMP_PREFIX:
+            shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def setUp(self):
+        self.doc = FreeCAD.newDocument(self.DOC_NAME)
+        FreeCADGui.Selection.clearSelection()
+        self.common.MESSAGES.clear()
+
+    def close_task_dialog(self):
+        if FreeCADGui.Control.activeDialog():
+            FreeCADGui.Control.closeDialog()
+
+    def tearDown(self):
+        self.close_task_dialog()
+        FreeCAD.closeDocument(self.doc.Name)
+        process()
+
+    # -- helpers ----------------------------------------------------------------------------
+    def panel(self):
+        p = self.common.ACTIVE["panel"]
+        self.assertIsNotNone(p, "the command showed no task panel")
+        self.assertTrue(FreeCADGui.Control.activeDialog())
+        return p
+
+    def run_command(self, name, *selection):
+        """Run command ``name`` on ``selection`` (objects, or (object, sub-element) pairs)."""
+        FreeCADGui.Selection.clearSelection()
+        for item in selection:
+            if isinstance(item, tuple):
+                FreeCADGui.Selection.addSelection(item[0], item[1])
+            else:
+                FreeCADGui.Selection.addSelection(item)
+        if self.RESET_PANEL:
+            self.common.ACTIVE["panel"] = None
+        FreeCADGui.runCommand(name)
+        process()
+
+    def assertNoUnexpected(self):
+        bad = [t for lvl, t in self.common.MESSAGES if " failed: " in t]
+        self.assertEqual(bad, [], "an unexpected exception reached the user")
+
+    # -- finally ---------------------------------------------------------------------------------
+    def test_99_report_view_has_no_traceback(self):
+        text = report_text()[self.report_start:]
+        self.assertNotIn("Traceback", text)
+        self.assertNotIn("Exception", text)
