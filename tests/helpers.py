@@ -1,4 +1,8 @@
-"""Independent reference routes used by the tests (not the package's own code paths)."""
+"""Independent reference routes used by the tests (not the package's own code paths).
+
+Plain numpy, no FreeCAD or OCP: imported by the core suite, the FreeCAD suites
+(tests/freecad) and the cadquery suite (tests/ocp) alike.
+"""
 from fractions import Fraction
 
 import numpy as np
@@ -16,6 +20,27 @@ def polyval(coeffs, t):
     for c in reversed(list(coeffs)):
         acc = acc * t + float(c)
     return acc
+
+
+horner = polyval
+qmul = qmul_np
+
+
+def motion_polynomials(motion, t):
+    """(d, v0*, v) of a normalized motion at t, each evaluated with Horner's rule."""
+    d = np.array([horner(c.coeffs, t) for c in motion.d])
+    v0 = horner(motion.v0.coeffs, t)
+    v = np.array([horner(c.coeffs, t) for c in motion.v])
+    return d, v0, v
+
+
+def moved_point(motion, p, t):
+    """B(t) . p by eqs. 10-12: v/(v0* xi) + d p ~d / xi, from the normalized polynomials."""
+    d, v0, v = motion_polynomials(motion, t)
+    xi = d @ d
+    dc = d * np.array([1, -1, -1, -1])
+    rot = qmul(qmul(d, np.concatenate([[0.0], p])), dc)[1:]
+    return v / (v0 * xi) + rot / xi
 
 
 def dq_apply(primal, dual, p, t):

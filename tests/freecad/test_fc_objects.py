@@ -28,6 +28,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
+TESTS = os.path.dirname(HERE)
+if TESTS not in sys.path:
+    sys.path.insert(0, TESTS)
 
 import RationalMotion as rm                                   # noqa: E402
 from RationalMotion import app                                # noqa: E402
@@ -38,30 +41,17 @@ from RationalMotion.app.motion_object import (MotionProxy, core_motion,  # noqa:
 from RationalMotion.app.surface_object import MotionSurfaceProxy        # noqa: E402
 from RationalMotion.app.trajectory_object import TrajectoryProxy        # noqa: E402
 from RationalMotion.app.axodes_object import AxodesProxy                # noqa: E402
+from helpers import horner, qmul, motion_polynomials   # noqa: E402,F401  (the references)
 
 V = FreeCAD.Vector
 RTOL = 1e-10
 
 
 # ----------------------------------------------------------------------------- references
-def horner(coeffs, t):
-    acc = 0.0
-    for c in reversed(list(coeffs)):
-        acc = acc * t + float(c)
-    return acc
-
-
-def qmul(a, b):
-    a0, av = a[0], np.asarray(a[1:])
-    b0, bv = b[0], np.asarray(b[1:])
-    return np.concatenate([[a0 * b0 - av @ bv], a0 * bv + b0 * av + np.cross(av, bv)])
-
-
+# horner, qmul and motion_polynomials: tests/helpers.py
 def pose_ref(motion, t):
     """(R, tr) of B(t) from d, v0*, v by eqs. 10-12 (quaternion sandwich, not M.matrix)."""
-    d = np.array([horner(c.coeffs, t) for c in motion.d])
-    v0 = horner(motion.v0.coeffs, t)
-    v = np.array([horner(c.coeffs, t) for c in motion.v])
+    d, v0, v = motion_polynomials(motion, t)
     xi = d @ d
     dc = d * np.array([1, -1, -1, -1])
     R = np.column_stack([qmul(qmul(d, np.concatenate([[0.0], e])), dc)[1:] / xi

@@ -29,33 +29,15 @@ from OCP.BRepAdaptor import BRepAdaptor_Curve                     # noqa: E402
 from OCP.BRepCheck import BRepCheck_Analyzer                      # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+TESTS = os.path.join(ROOT, "tests")
+if TESTS not in sys.path:
+    sys.path.insert(0, TESTS)
+from helpers import horner, qmul, moved_point                     # noqa: E402,F401
 FREECADCMD = shutil.which("freecadcmd")
 
 
 # ----------------------------------------------------------------------------- references
-def horner(coeffs, t):
-    acc = 0.0
-    for c in reversed(list(coeffs)):
-        acc = acc * t + float(c)
-    return acc
-
-
-def qmul(a, b):
-    a0, av = a[0], np.asarray(a[1:])
-    b0, bv = b[0], np.asarray(b[1:])
-    return np.concatenate([[a0 * b0 - av @ bv], a0 * bv + b0 * av + np.cross(av, bv)])
-
-
-def moved_point(motion, p, t):
-    """B(t) . p by eqs. 10-12: v/(v0* xi) + d p ~d / xi."""
-    d = np.array([horner(c.coeffs, t) for c in motion.d])
-    v0 = horner(motion.v0.coeffs, t)
-    v = np.array([horner(c.coeffs, t) for c in motion.v])
-    xi = d @ d
-    rot = qmul(qmul(d, np.concatenate([[0.0], p])), d * np.array([1, -1, -1, -1]))[1:]
-    return v / (v0 * xi) + rot / xi
-
-
+# horner, qmul and moved_point (B(t) . p by eqs. 10-12): tests/helpers.py
 def ocp_curve_point(edge, u):
     p = BRepAdaptor_Curve(edge).Value(float(u))
     return np.array([p.X(), p.Y(), p.Z()])
