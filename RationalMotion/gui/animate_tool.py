@@ -113,15 +113,12 @@ class AnimatePanel(common.TaskPanel):
             obj.Placement = p0
 
 
-class CommandAnimate:
+class CommandAnimate(common.DocumentCommand):
     def GetResources(self):
         return {"Pixmap": common.icon_path("RationalMotion_Animate"),
                 "MenuText": "Animate",
                 "ToolTip": "Move the selected object's placement along a rational motion "
                            "(slider, play/pause, speed)"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None
 
     @common.guarded("Animate")
     def Activated(self):
@@ -136,9 +133,7 @@ class CommandAnimate:
             common.message("select the object to animate (anything with a Placement) and "
                            "optionally the Motion", "warning")
             return
-        if not motions and not common.motions_in(doc):
-            common.message("there is no motion in this document; create one with 'New "
-                           "rational motion' first", "warning")
+        if not motions and not common.require_motions(doc):
             return
         common.show_panel(lambda: AnimatePanel(objects, motions[0] if motions else None, doc))
 

@@ -51,11 +51,7 @@ class AxodesPanel(common.TaskPanel):
         super().__init__(doc)
         self.created = None
         f = self.form
-        motions = common.fill_motion_combo(f.motionCombo, self.doc, motion)
-        first = motion or (motions[0] if motions else None)
-        if first is not None:
-            f.tStartSpin.setValue(first.TStart)
-            f.tEndSpin.setValue(first.TEnd)
+        common.fill_motion_and_range(f, self.doc, motion)
         f.lengthSpin.setValue(2 * preferences()["preview_scale"])
         f.motionCombo.currentIndexChanged.connect(self.refresh)
         self.refresh()
@@ -75,9 +71,8 @@ class AxodesPanel(common.TaskPanel):
         if problem:
             common.message(problem, "warning")
             return False
-        t_range = (f.tStartSpin.value(), f.tEndSpin.value())
-        if not t_range[0] < t_range[1]:
-            common.message(f"the range needs t from < t to (got {t_range}); fix it", "warning")
+        t_range = common.checked_range(f)
+        if t_range is None:
             return False
         self.open_transaction()
         ax = make.make_axodes(self.doc, motion, t_range=t_range, length=f.lengthSpin.value(),
@@ -88,14 +83,11 @@ class AxodesPanel(common.TaskPanel):
         return True
 
 
-class CommandAxodes:
+class CommandAxodes(common.DocumentCommand):
     def GetResources(self):
         return {"Pixmap": common.icon_path("RationalMotion_Axodes"),
                 "MenuText": "Axodes",
                 "ToolTip": "The fixed and moving axodes (rolling cones) of a spherical motion"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None
 
     @common.guarded("Axodes")
     def Activated(self):

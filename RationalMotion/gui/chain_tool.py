@@ -288,23 +288,18 @@ class ChainEnvelopePanel(_DocumentPanel):
     # -- OK / Cancel -----------------------------------------------------------------------
     def do_accept(self):
         self.on_links()
-        if self.obj.Status != STATUS_OK:
-            common.message(f"{self.obj.Label}: {self.obj.Status}. Fix the links or press Cancel",
-                           "warning")
+        if not common.status_ok(self.obj, "Fix the links or press Cancel"):
             return False
         return True
 
 
-class CommandChainEnvelope:
+class CommandChainEnvelope(common.DocumentCommand):
     def GetResources(self):
         return {"Pixmap": common.icon_path("RationalMotion_ChainEnvelope"),
                 "MenuText": "Chain envelope",
                 "ToolTip": "The envelope of a line T carried by a chain of links "
                            "(Gelenkhuellbahn): type length, rate and phase of each link; the "
                            "exact rational B-spline is drawn live"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None
 
     @_guarded("Chain envelope")
     def Activated(self):
@@ -362,23 +357,18 @@ class EvolutoidPanel(_DocumentPanel):
         return ok
 
     def do_accept(self):
-        if self.obj.Status != STATUS_OK:
-            common.message(f"{self.obj.Label}: {self.obj.Status}. Change beta or the source, "
-                           "or press Cancel", "warning")
+        if not common.status_ok(self.obj, "Change beta or the source, or press Cancel"):
             return False
         return True
 
 
-class CommandEvolutoid:
+class CommandEvolutoid(common.DocumentCommand):
     def GetResources(self):
         return {"Pixmap": common.icon_path("RationalMotion_Evolutoid"),
                 "MenuText": "Evolutoid",
                 "ToolTip": "The evolutoid of the selected chain envelope or planar edge: the "
                            "envelope of the lines meeting its tangents under the angle beta "
                            "(90 deg: the evolute); exact for chain envelopes"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None
 
     @_guarded("Evolutoid")
     def Activated(self):
@@ -654,15 +644,12 @@ class AnimateChainPanel(_TaskPanel):
         return True
 
 
-class CommandAnimateChain:
+class CommandAnimateChain(common.DocumentCommand):
     def GetResources(self):
         return {"Pixmap": common.icon_path("RationalMotion_AnimateChain"),
                 "MenuText": "Animate chain",
                 "ToolTip": "Turn the line T of the selected chain envelope: the links, T and "
                            "the envelope it rolls out (slider, play/pause, speed)"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None
 
     @_guarded("Animate chain")
     def Activated(self):

@@ -43,15 +43,12 @@ class ClassifyPanel(common.TaskPanel):
         FreeCAD.Console.PrintMessage("\n".join(self.lines) + "\n")
 
 
-class CommandClassify:
+class CommandClassify(common.DocumentCommand):
     def GetResources(self):
         return {"Pixmap": common.icon_path("RationalMotion_Classify"),
                 "MenuText": "Classify motion",
                 "ToolTip": "Report order m, class k, points at infinity and whether the motion "
                            "is spherical, planar or Schönflies"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None
 
     @common.guarded("Classify motion")
     def Activated(self):

@@ -104,6 +104,52 @@ def combo_motion(combo, doc):
     return doc.getObject(name) if name else None
 
 
+def fill_motion_and_range(form, doc, motion=None):
+    """Fill form.motionCombo (``motion`` first) and the t-range spins from the first motion;
+    returns that motion (or None)."""
+    motions = fill_motion_combo(form.motionCombo, doc, motion)
+    first = motion or (motions[0] if motions else None)
+    if first is not None:
+        form.tStartSpin.setValue(first.TStart)
+        form.tEndSpin.setValue(first.TEnd)
+    return first
+
+
+def chosen_motion(combo, doc):
+    """The motion of the combo, or None after telling the user to create one."""
+    motion = combo_motion(combo, doc)
+    if motion is None:
+        message("no motion chosen; create one with 'New rational motion'")
+    return motion
+
+
+def checked_range(form, whole=False):
+    """(t from, t to) of the form's spins, or None after a warning if not t from < t to
+    (unless the whole motion is asked for)."""
+    t_range = (form.tStartSpin.value(), form.tEndSpin.value())
+    if not whole and not t_range[0] < t_range[1]:
+        message(f"the range needs t from < t to (got {t_range}); fix it", "warning")
+        return None
+    return t_range
+
+
+def require_motions(doc):
+    """True if the document has a motion; else a warning saying how to create one."""
+    if not motions_in(doc):
+        message("there is no motion in this document; create one with 'New "
+                "rational motion' first", "warning")
+        return False
+    return True
+
+
+def status_ok(obj, advice):
+    """True if obj.Status is OK; else the warning '<Label>: <Status>. <advice>' and False."""
+    if obj.Status != STATUS_OK:
+        message(f"{obj.Label}: {obj.Status}. {advice}", "warning")
+        return False
+    return True
+
+
 def t_from_slider(value, t0, t1, steps=1000):
     return t0 + (t1 - t0) * value / float(steps)
 
@@ -112,6 +158,13 @@ def slider_from_t(t, t0, t1, steps=1000):
     if t1 <= t0:
         return 0
     return int(round(max(0.0, min(1.0, (t - t0) / (t1 - t0))) * steps))
+
+
+class DocumentCommand:
+    """Base of the commands that need an open document (they add GetResources, Activated)."""
+
+    def IsActive(self):
+        return FreeCAD.ActiveDocument is not None
 
 
 # ---------------------------------------------------------------------------

@@ -309,23 +309,18 @@ class EquiformMotionPanel(_TaskPanel):
 
     def do_accept(self):
         self.on_coefficients()
-        if self.obj.Status != STATUS_OK:
-            common.message(f"{self.obj.Label}: {self.obj.Status}. Fix the coefficients or "
-                           "press Cancel", "warning")
+        if not common.status_ok(self.obj, "Fix the coefficients or press Cancel"):
             return False
         return True
 
 
-class CommandEquiformMotion:
+class CommandEquiformMotion(common.DocumentCommand):
     def GetResources(self):
         return {"Pixmap": common.icon_path("RationalMotion_EquiformMotion"),
                 "MenuText": "Equiform motion",
                 "ToolTip": "Create a planar similarity motion z = a(t) z' + b(t): type the "
                            "coefficients of a and b (complex numbers allowed); the pole and "
                            "the spiral constant are shown live"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None
 
     @_guarded("Equiform motion")
     def Activated(self):
@@ -521,9 +516,7 @@ class PolePlanPanel(_TaskPanel):
     # -- OK / Cancel -------------------------------------------------------------------
     def do_accept(self):
         self.timer.stop()
-        if self.obj.Status != STATUS_OK:
-            common.message(f"{self.obj.Label}: {self.obj.Status}. Fix it or press Cancel",
-                           "warning")
+        if not common.status_ok(self.obj, "Fix it or press Cancel"):
             return False
         return True
 
@@ -531,16 +524,13 @@ class PolePlanPanel(_TaskPanel):
         self.timer.stop()
 
 
-class CommandPolePlan:
+class CommandPolePlan(common.DocumentCommand):
     def GetResources(self):
         return {"Pixmap": common.icon_path("RationalMotion_PolePlan"),
                 "MenuText": "Pole plan",
                 "ToolTip": "The pole plan of up to 8 equiform motions at time T: relative "
                            "poles, three-pole circles, Apollonius circles, target points, "
                            "four-poles and lines (Wunderlich); select the motions first"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None
 
     @_guarded("Pole plan")
     def Activated(self):

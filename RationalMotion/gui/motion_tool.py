@@ -13,7 +13,7 @@ import FreeCADGui
 from PySide import QtCore
 
 from RationalMotion.app import make
-from RationalMotion.app.common import preferences, STATUS_OK
+from RationalMotion.app.common import preferences
 from RationalMotion.app.motion_object import (COEFFICIENT_PROPERTIES, CUSTOM, GENERIC,
                                               family_names, family_order_class,
                                               motion_from_texts, describe, core_motion)
@@ -325,22 +325,17 @@ class MotionPanel(common.TaskPanel):
         if not self.form.tStartSpin.value() < self.form.tEndSpin.value():
             common.message("the range needs t from < t to; fix the range or Cancel", "warning")
             return False
-        if self.obj.Status != STATUS_OK:
-            common.message(f"{self.obj.Label}: {self.obj.Status}. Fix the coefficients or "
-                           "press Cancel", "warning")
+        if not common.status_ok(self.obj, "Fix the coefficients or press Cancel"):
             return False
         return True
 
 
-class CommandNewMotion:
+class CommandNewMotion(common.DocumentCommand):
     def GetResources(self):
         return {"Pixmap": common.icon_path("RationalMotion_NewMotion"),
                 "MenuText": "New rational motion",
                 "ToolTip": "Create a rational motion: choose order m and class k, then a "
                            "family or 'generic', and edit its coefficients (live preview)"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None
 
     @common.guarded("New rational motion")
     def Activated(self):

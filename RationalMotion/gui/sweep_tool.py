@@ -61,13 +61,9 @@ class SweepPanel(common.TaskPanel):
         self.profiles = profiles
         self.created = []
         f = self.form
-        motions = common.fill_motion_combo(f.motionCombo, self.doc, motion)
-        first = motion or (motions[0] if motions else None)
+        common.fill_motion_and_range(f, self.doc, motion)
         names = [o.Label + (f" ({', '.join(s)})" if s else "") for o, s in profiles]
         f.profileLabel.setText("Profile: " + "; ".join(names))
-        if first is not None:
-            f.tStartSpin.setValue(first.TStart)
-            f.tEndSpin.setValue(first.TEnd)
         from RationalMotion.app.common import preferences
         f.modeCombo.setCurrentIndex(MODES.index(preferences()["shape_mode"]))
         f.wholeCheck.toggled.connect(self.on_whole)
@@ -78,14 +74,12 @@ class SweepPanel(common.TaskPanel):
 
     def do_accept(self):
         f = self.form
-        motion = common.combo_motion(f.motionCombo, self.doc)
+        motion = common.chosen_motion(f.motionCombo, self.doc)
         if motion is None:
-            common.message("no motion chosen; create one with 'New rational motion'")
             return False
-        t_range = (f.tStartSpin.value(), f.tEndSpin.value())
         whole = f.wholeCheck.isChecked()
-        if not whole and not t_range[0] < t_range[1]:
-            common.message(f"the range needs t from < t to (got {t_range}); fix it", "warning")
+        t_range = common.checked_range(f, whole)
+        if t_range is None:
             return False
         self.open_transaction()
         bad = []
@@ -100,15 +94,12 @@ class SweepPanel(common.TaskPanel):
         return True
 
 
-class CommandSweep:
+class CommandSweep(common.DocumentCommand):
     def GetResources(self):
         return {"Pixmap": common.icon_path("RationalMotion_Sweep"),
                 "MenuText": "Bewegfläche",
                 "ToolTip": "Sweep the selected profile(s) (sketch, edges) under a rational "
                            "motion: the exact NURBS surface B(t).p(v)"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None
 
     @common.guarded("Bewegfläche")
     def Activated(self):
@@ -121,9 +112,7 @@ class CommandSweep:
             common.message("select a profile first: a sketch, a wire or edges (and optionally "
                            "the Motion)", "warning")
             return
-        if not common.motions_in(doc):
-            common.message("there is no motion in this document; create one with 'New "
-                           "rational motion' first", "warning")
+        if not common.require_motions(doc):
             return
         common.show_panel(lambda: SweepPanel(profiles, motions[0] if motions else None, doc))
 

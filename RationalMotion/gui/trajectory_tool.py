@@ -58,24 +58,18 @@ class TrajectoryPanel(common.TaskPanel):
         self.points = points
         self.created = []
         f = self.form
-        motions = common.fill_motion_combo(f.motionCombo, self.doc, motion)
-        first = motion or (motions[0] if motions else None)
+        common.fill_motion_and_range(f, self.doc, motion)
         f.pointLabel.setText("Point: " + "; ".join(
             o.Label + (f".{s}" if s else "") for o, s in points))
-        if first is not None:
-            f.tStartSpin.setValue(first.TStart)
-            f.tEndSpin.setValue(first.TEnd)
 
     def do_accept(self):
         f = self.form
-        motion = common.combo_motion(f.motionCombo, self.doc)
+        motion = common.chosen_motion(f.motionCombo, self.doc)
         if motion is None:
-            common.message("no motion chosen; create one with 'New rational motion'")
             return False
-        t_range = (f.tStartSpin.value(), f.tEndSpin.value())
         whole = f.wholeCheck.isChecked()
-        if not whole and not t_range[0] < t_range[1]:
-            common.message(f"the range needs t from < t to (got {t_range}); fix it", "warning")
+        t_range = common.checked_range(f, whole)
+        if t_range is None:
             return False
         self.open_transaction()
         bad = []
@@ -89,15 +83,12 @@ class TrajectoryPanel(common.TaskPanel):
         return True
 
 
-class CommandTrajectory:
+class CommandTrajectory(common.DocumentCommand):
     def GetResources(self):
         return {"Pixmap": common.icon_path("RationalMotion_Trajectory"),
                 "MenuText": "Trajectory of vertex",
                 "ToolTip": "The exact trajectory (a rational curve of degree m) of the selected "
                            "vertex under a rational motion"}
-
-    def IsActive(self):
-        return FreeCAD.ActiveDocument is not None
 
     @common.guarded("Trajectory")
     def Activated(self):
@@ -110,9 +101,7 @@ class CommandTrajectory:
             common.message("select a vertex (or a point object) first, and optionally the "
                            "Motion", "warning")
             return
-        if not common.motions_in(doc):
-            common.message("there is no motion in this document; create one with 'New "
-                           "rational motion' first", "warning")
+        if not common.require_motions(doc):
             return
         common.show_panel(lambda: TrajectoryPanel(points, motions[0] if motions else None, doc))
 
