@@ -7,7 +7,7 @@ moving cone is carried by the motion to its position at ``Time``, where it
 touches the fixed cone along the instantaneous axis.
 """
 from .common import (ProxyBase, add_property, set_status, preferences, transform_surface,
-                     STATUS_OK)
+                     set_invalid, replace_shape, require_t_range, initial_t_range, STATUS_OK)
 from .motion_object import core_motion, frame
 
 WHICH = ["both", "fixed", "moving"]
@@ -37,10 +37,7 @@ class AxodesProxy(ProxyBase):
         obj.Proxy = self
         with self.busy():
             self.add_properties(obj)
-            if t_range is None:
-                t_range = ((motion_obj.TStart, motion_obj.TEnd) if motion_obj is not None
-                           else preferences()["t_range"])
-            obj.TStart, obj.TEnd = float(t_range[0]), float(t_range[1])
+            obj.TStart, obj.TEnd = initial_t_range(t_range, motion_obj)
             obj.Length = float(length if length is not None else
                                2 * preferences()["preview_scale"])
             if motion_obj is not None:
@@ -72,8 +69,7 @@ class AxodesProxy(ProxyBase):
     def execute(self, obj):
         from . import part
         try:
-            if not obj.TStart < obj.TEnd:
-                raise ValueError(f"TStart={obj.TStart} must be smaller than TEnd={obj.TEnd}")
+            require_t_range(obj)
             if obj.Length.Value <= 0:
                 raise ValueError(f"Length={obj.Length} must be positive")
             surfaces = axode_surfaces(obj.Motion, (obj.TStart, obj.TEnd), obj.Length.Value,
@@ -82,10 +78,7 @@ class AxodesProxy(ProxyBase):
             if shape.isNull() or not shape.isValid():
                 raise ValueError("OCC reports the axode faces as invalid")
         except Exception as e:          # no exception may escape a recompute
-            kept = "; keeping the previous shape" if not obj.Shape.isNull() else ""
-            set_status(obj, f"Invalid: {e}{kept}", error=True)
+            set_invalid(obj, e)
             return
-        pl = obj.Placement
-        obj.Shape = shape
-        obj.Placement = pl
+        replace_shape(obj, shape)
         set_status(obj, STATUS_OK)

@@ -73,7 +73,8 @@ import FreeCAD
 from .. import chains as ch
 from . import coefficients as coef
 from .common import (ProxyBase, add_property, set_status, proxy_type, linked_shape,
-                     container_placement, transform_curve, STATUS_OK)
+                     container_placement, transform_curve, set_invalid, replace_shape,
+                     STATUS_OK)
 from .make import transaction, VIEW_PROVIDERS
 
 __all__ = ["ChainEnvelopeProxy", "EvolutoidProxy", "make_chain_envelope", "make_evolutoid",
@@ -680,13 +681,10 @@ class ChainEnvelopeProxy(ProxyBase):
             period = math.degrees(chain.period)
             similar = similar_evolutoid_text(chain)
         except Exception as e:          # no exception may escape a recompute
-            kept = "; keeping the previous shape" if not obj.Shape.isNull() else ""
-            set_status(obj, f"Invalid: {e}{kept}", error=True)
+            set_invalid(obj, e)
             return
         with self.busy():
-            pl = obj.Placement
-            obj.Shape = edge
-            obj.Placement = pl
+            replace_shape(obj, edge)
             if obj.Degree != curve.degree:
                 obj.Degree = curve.degree
             if obj.Period != period:
@@ -944,8 +942,7 @@ class EvolutoidProxy(ProxyBase):
         try:
             r = compute_evolutoid(obj)
         except Exception as e:          # no exception may escape a recompute
-            kept = "; keeping the previous shape" if not obj.Shape.isNull() else ""
-            set_status(obj, f"Invalid: {e}{kept}", error=True)
+            set_invalid(obj, e)
             return
         with self.busy():
             obj.Shape = r.shape

@@ -70,6 +70,34 @@ def set_status(obj, text, error=False):
         FreeCAD.Console.PrintError(f"{obj.Label}: {text}\n")
 
 
+def set_invalid(obj, error, what="shape"):
+    """Status 'Invalid: <error>' after a failed recompute (saying that the previous
+    shape, or ``what``, stays when there is one); for the ``except`` of ``execute``."""
+    kept = f"; keeping the previous {what}" if not obj.Shape.isNull() else ""
+    set_status(obj, f"Invalid: {error}{kept}", error=True)
+
+
+def replace_shape(obj, shape):
+    """``obj.Shape = shape`` keeping ``obj.Placement`` (assigning a Shape resets it)."""
+    pl = obj.Placement
+    obj.Shape = shape
+    obj.Placement = pl
+
+
+def require_t_range(obj, whole=False):
+    """Raise ValueError unless obj.TStart < obj.TEnd (not needed for the whole motion)."""
+    if not whole and not obj.TStart < obj.TEnd:
+        raise ValueError(f"TStart={obj.TStart} must be smaller than TEnd={obj.TEnd}")
+
+
+def initial_t_range(t_range, motion_obj=None):
+    """(t0, t1) as floats: ``t_range``, else the motion's range, else the preference."""
+    if t_range is None:
+        t_range = ((motion_obj.TStart, motion_obj.TEnd) if motion_obj is not None
+                   else preferences()["t_range"])
+    return float(t_range[0]), float(t_range[1])
+
+
 def is_valid(obj):
     """True if the object's last recompute succeeded (its Status is OK)."""
     return getattr(obj, "Status", STATUS_OK) == STATUS_OK

@@ -49,7 +49,8 @@ import FreeCAD
 
 from .. import equiform as eq
 from . import coefficients as coef
-from .common import ProxyBase, add_property, set_status, proxy_type, STATUS_OK
+from .common import (ProxyBase, add_property, set_status, proxy_type, set_invalid,
+                     replace_shape, require_t_range, STATUS_OK)
 from .make import transaction, attach_view_provider as _attach_view_provider
 
 __all__ = ["EquiformMotionProxy", "PolePlanProxy", "make_equiform_motion", "make_pole_plan",
@@ -575,15 +576,13 @@ class PolePlanProxy(ProxyBase):
 
     def execute(self, obj):
         try:
-            if not obj.TStart < obj.TEnd:
-                raise ValueError(f"TStart={obj.TStart} must be smaller than TEnd={obj.TEnd}")
+            require_t_range(obj)
             if obj.Extent < 0:
                 raise ValueError(f"Extent={obj.Extent} is negative; give a radius > 0, or 0 "
                                  "for automatic")
             d = self.drawing(obj)
         except Exception as e:          # no exception may escape a recompute
-            kept = "; keeping the previous drawing" if not obj.Shape.isNull() else ""
-            set_status(obj, f"Invalid: {e}{kept}", error=True)
+            set_invalid(obj, e, what="drawing")
             return
         with self.busy():
             obj.Systems = d.plan.n
@@ -593,9 +592,7 @@ class PolePlanProxy(ProxyBase):
             obj.Labels = [label for label, _ in d.points]
             obj.LabelPoints = [_vec(z) for _, z in d.points]
             obj.EdgeLabels = [label for label, _ in d.edges]
-            pl = obj.Placement
-            obj.Shape = d.shape
-            obj.Placement = pl
+            replace_shape(obj, d.shape)
         set_status(obj, STATUS_OK)
 
     # -- console helpers -------------------------------------------------------

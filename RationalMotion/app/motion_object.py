@@ -16,7 +16,7 @@ import functools
 import RationalMotion as rm
 from . import coefficients as coef
 from .common import (ProxyBase, add_property, set_status, placement_to_rt, rt_to_placement,
-                     preferences, STATUS_OK)
+                     preferences, require_t_range, STATUS_OK)
 
 COEFFICIENT_PROPERTIES = ("D0", "D1", "D2", "D3", "V0", "V1", "V2", "V3")
 RECIPE_PROPERTIES = ("Family", "Order", "Class")
@@ -222,8 +222,7 @@ class MotionProxy(ProxyBase):
     def execute(self, obj):
         try:
             M = core_motion(obj)
-            if not obj.TStart < obj.TEnd:
-                raise ValueError(f"TStart={obj.TStart} must be smaller than TEnd={obj.TEnd}")
+            require_t_range(obj)
             text = describe(self.classify(obj))
         except Exception as e:          # no exception may escape a recompute
             set_status(obj, f"Invalid: {e}", error=True)

@@ -15,7 +15,7 @@ import warnings
 import RationalMotion as rm
 from .common import (ProxyBase, add_property, set_status, preferences, link_sub_items,
                      linked_shape, transform_curve, transform_surface, flatten, progress,
-                     STATUS_OK)
+                     set_invalid, replace_shape, require_t_range, initial_t_range, STATUS_OK)
 from .motion_object import core_motion, frame
 
 MODES = ["faces", "shell", "solid"]
@@ -80,10 +80,7 @@ class MotionSurfaceProxy(ProxyBase):
         prefs = preferences()
         with self.busy():
             self.add_properties(obj)
-            if t_range is None:
-                t_range = ((motion_obj.TStart, motion_obj.TEnd) if motion_obj is not None
-                           else prefs["t_range"])
-            obj.TStart, obj.TEnd = float(t_range[0]), float(t_range[1])
+            obj.TStart, obj.TEnd = initial_t_range(t_range, motion_obj)
             obj.WholeMotion = bool(whole)
             obj.Mode = mode or prefs["shape_mode"]
             if motion_obj is not None:
@@ -123,8 +120,7 @@ class MotionSurfaceProxy(ProxyBase):
         try:
             if obj.Motion is None:
                 raise ValueError("no Motion linked; set the Motion property")
-            if not obj.WholeMotion and not obj.TStart < obj.TEnd:
-                raise ValueError(f"TStart={obj.TStart} must be smaller than TEnd={obj.TEnd}")
+            require_t_range(obj, obj.WholeMotion)
             core_motion(obj.Motion)     # a bad motion is named before the profile
             curves = profile_curves(obj.Profile)
             chunks = 10 if len(curves) >= preferences()["progress_threshold"] else 1
@@ -138,12 +134,9 @@ class MotionSurfaceProxy(ProxyBase):
                 raise ValueError("OCC reports the swept shape as invalid (check the profile "
                                  "for tiny or overlapping edges)")
         except Exception as e:          # no exception may escape a recompute
-            kept = "; keeping the previous shape" if not obj.Shape.isNull() else ""
-            set_status(obj, f"Invalid: {e}{kept}", error=True)
+            set_invalid(obj, e)
             return
-        pl = obj.Placement
-        obj.Shape = shape
-        obj.Placement = pl
+        replace_shape(obj, shape)
         degs = sorted({(s.degree_u, s.degree_v) for s in surfaces})
         poles = sum(s.pole_count for s in surfaces)
         info = (f"{len(surfaces)} patch(es), bidegree {', '.join(map(str, degs))}, "

@@ -8,8 +8,9 @@ linked, the ``Position`` property.
 """
 import FreeCAD
 
-from .common import (ProxyBase, add_property, set_status, preferences, linked_shape,
-                     transform_curve, flatten, STATUS_OK)
+from .common import (ProxyBase, add_property, set_status, linked_shape, transform_curve,
+                     flatten, set_invalid, replace_shape, require_t_range, initial_t_range,
+                     STATUS_OK)
 from .motion_object import core_motion, frame
 
 
@@ -48,10 +49,7 @@ class TrajectoryProxy(ProxyBase):
         obj.Proxy = self
         with self.busy():
             self.add_properties(obj)
-            if t_range is None:
-                t_range = ((motion_obj.TStart, motion_obj.TEnd) if motion_obj is not None
-                           else preferences()["t_range"])
-            obj.TStart, obj.TEnd = float(t_range[0]), float(t_range[1])
+            obj.TStart, obj.TEnd = initial_t_range(t_range, motion_obj)
             obj.WholeMotion = bool(whole)
             if motion_obj is not None:
                 obj.Motion = motion_obj
@@ -83,8 +81,7 @@ class TrajectoryProxy(ProxyBase):
         from . import part
         import Part
         try:
-            if not obj.WholeMotion and not obj.TStart < obj.TEnd:
-                raise ValueError(f"TStart={obj.TStart} must be smaller than TEnd={obj.TEnd}")
+            require_t_range(obj, obj.WholeMotion)
             link = obj.Point
             if link is not None and link[0] is not None:
                 point = point_of(link)
@@ -97,10 +94,7 @@ class TrajectoryProxy(ProxyBase):
             if not shape.isValid():
                 raise ValueError("OCC reports the trajectory edge as invalid")
         except Exception as e:          # no exception may escape a recompute
-            kept = "; keeping the previous shape" if not obj.Shape.isNull() else ""
-            set_status(obj, f"Invalid: {e}{kept}", error=True)
+            set_invalid(obj, e)
             return
-        pl = obj.Placement
-        obj.Shape = shape
-        obj.Placement = pl
+        replace_shape(obj, shape)
         set_status(obj, STATUS_OK)
