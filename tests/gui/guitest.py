@@ -91,6 +91,40 @@ class GuiHarness:
         FreeCADGui.runCommand(name)
         process()
 
+    def assertCancelRemovesNew(self, command):
+        """Cancel in the panel of ``command`` removes the object it has just created."""
+        self.run_command(command)
+        p2 = self.panel()
+        name = p2.obj.Name
+        p2.reject()
+        self.assertIsNone(self.doc.getObject(name))
+
+    def edit_panel(self, obj):
+        """Double-click ``obj`` in the tree: its panel, opened for editing ``obj``."""
+        obj.ViewObject.Proxy.doubleClicked(obj.ViewObject)
+        process()
+        p = self.panel()
+        self.assertIs(p.obj, obj)
+        return p
+
+    def assertCommandsWithIcons(self, commands):
+        """The commands are registered with an icon, listed by the workbench and shown
+        with their icons in the 'Rational Motion' toolbar."""
+        registered = FreeCADGui.listCommands()
+        for name in commands:
+            self.assertIn(name, registered)
+            info = FreeCADGui.Command.get(name).getInfo()
+            self.assertTrue(os.path.isfile(info["pixmap"]), info["pixmap"])
+            self.assertFalse(QtGui.QIcon(info["pixmap"]).pixmap(32, 32).isNull())
+        self.assertTrue(set(commands) <= set(FreeCADGui.activeWorkbench().commands))
+        bar = FreeCADGui.getMainWindow().findChild(QtGui.QToolBar, "Rational Motion")
+        self.assertIsNotNone(bar, "no 'Rational Motion' toolbar")
+        actions = {a.text(): a for a in bar.actions()}
+        for name in commands:
+            text = FreeCADGui.Command.get(name).getInfo()["menuText"]
+            self.assertIn(text, actions)
+            self.assertFalse(actions[text].icon().isNull(), f"{name}: no icon in the toolbar")
+
     def assertNoUnexpected(self):
         bad = [t for lvl, t in self.common.MESSAGES if " failed: " in t]
         self.assertEqual(bad, [], "an unexpected exception reached the user")

@@ -62,20 +62,7 @@ class ChainGui(GuiHarness, unittest.TestCase):
 
     # -- registration -----------------------------------------------------------------------------
     def test_00_commands_with_icons(self):
-        registered = FreeCADGui.listCommands()
-        for name in COMMANDS:
-            self.assertIn(name, registered)
-            info = FreeCADGui.Command.get(name).getInfo()
-            self.assertTrue(os.path.isfile(info["pixmap"]), info["pixmap"])
-            self.assertFalse(QtGui.QIcon(info["pixmap"]).pixmap(32, 32).isNull())
-        self.assertTrue(set(COMMANDS) <= set(FreeCADGui.activeWorkbench().commands))
-        bar = FreeCADGui.getMainWindow().findChild(QtGui.QToolBar, "Rational Motion")
-        self.assertIsNotNone(bar, "no 'Rational Motion' toolbar")
-        actions = {a.text(): a for a in bar.actions()}
-        for name in COMMANDS:
-            text = FreeCADGui.Command.get(name).getInfo()["menuText"]
-            self.assertIn(text, actions)
-            self.assertFalse(actions[text].icon().isNull(), f"{name}: no icon in the toolbar")
+        self.assertCommandsWithIcons(COMMANDS)
 
     # -- the chain envelope panel -----------------------------------------------------------------
     def test_10_chain_envelope_panel(self):
@@ -148,16 +135,9 @@ class ChainGui(GuiHarness, unittest.TestCase):
         self.assertEqual(self.doc.UndoNames[0], "Create chain envelope")
         self.assertEqual(obj.ViewObject.Proxy.__class__.__name__, "ViewProviderChainEnvelope")
         # Cancel removes a new envelope
-        self.run_command("RationalMotion_ChainEnvelope")
-        p2 = self.panel()
-        name = p2.obj.Name
-        p2.reject()
-        self.assertIsNone(self.doc.getObject(name))
+        self.assertCancelRemovesNew("RationalMotion_ChainEnvelope")
         # double-click edits; Cancel restores the links
-        obj.ViewObject.Proxy.doubleClicked(obj.ViewObject)
-        process()
-        p3 = self.panel()
-        self.assertIs(p3.obj, obj)
+        p3 = self.edit_panel(obj)
         self.set_cell(p3, 0, 1, "1/2")
         self.assertEqual(list(obj.Links), ["1, 1/2, 0"])
         p3.reject()
@@ -224,10 +204,7 @@ class ChainGui(GuiHarness, unittest.TestCase):
         self.assertIsNone(self.common.ACTIVE["panel"])
         self.assertTrue(any("select a chain envelope" in t for _, t in self.common.MESSAGES))
         # double-click edits; Cancel restores beta
-        ev.ViewObject.Proxy.doubleClicked(ev.ViewObject)
-        process()
-        p4 = self.panel()
-        self.assertIs(p4.obj, ev)
+        p4 = self.edit_panel(ev)
         p4.form.betaSpin.setValue(30.0)
         process()
         self.assertAlmostEqual(ev.Beta.Value, 30.0)

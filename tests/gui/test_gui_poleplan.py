@@ -57,21 +57,8 @@ class PolePlanGui(GuiHarness, unittest.TestCase):
 
     # -- registration -----------------------------------------------------------------------------
     def test_00_commands_with_icons(self):
-        registered = FreeCADGui.listCommands()
-        for name in COMMANDS:
-            self.assertIn(name, registered)
-            info = FreeCADGui.Command.get(name).getInfo()
-            self.assertTrue(os.path.isfile(info["pixmap"]), info["pixmap"])
-            self.assertFalse(QtGui.QIcon(info["pixmap"]).pixmap(32, 32).isNull())
         # the workbench lists them (RationalMotion.gui.OPTIONAL_TOOLS) in toolbar and menu
-        self.assertTrue(set(COMMANDS) <= set(FreeCADGui.activeWorkbench().commands))
-        bar = FreeCADGui.getMainWindow().findChild(QtGui.QToolBar, "Rational Motion")
-        self.assertIsNotNone(bar, "no 'Rational Motion' toolbar")
-        actions = {a.text(): a for a in bar.actions()}
-        for name in COMMANDS:
-            text = FreeCADGui.Command.get(name).getInfo()["menuText"]
-            self.assertIn(text, actions)
-            self.assertFalse(actions[text].icon().isNull(), f"{name}: no icon in the toolbar")
+        self.assertCommandsWithIcons(COMMANDS)
 
     # -- the equiform motion panel --------------------------------------------------------------
     def test_10_equiform_motion_panel(self):
@@ -112,16 +99,9 @@ class PolePlanGui(GuiHarness, unittest.TestCase):
         self.assertEqual(self.doc.UndoNames[0], "Create equiform motion")
         self.assertEqual(obj.ViewObject.Proxy.__class__.__name__, "ViewProviderEquiformMotion")
         # Cancel removes a new motion
-        self.run_command("RationalMotion_EquiformMotion")
-        p2 = self.panel()
-        name = p2.obj.Name
-        p2.reject()
-        self.assertIsNone(self.doc.getObject(name))
+        self.assertCancelRemovesNew("RationalMotion_EquiformMotion")
         # double-click edits; Cancel restores
-        obj.ViewObject.Proxy.doubleClicked(obj.ViewObject)
-        process()
-        p3 = self.panel()
-        self.assertIs(p3.obj, obj)
+        p3 = self.edit_panel(obj)
         self.type_text(p3.form.bEdit, "7, 7")
         self.assertEqual(obj.B, "7, 7")
         p3.reject()
@@ -235,10 +215,7 @@ class PolePlanGui(GuiHarness, unittest.TestCase):
         p2.reject()
         self.assertIsNone(self.doc.getObject(name))
         # double-click edits; Cancel restores the time
-        plan.ViewObject.Proxy.doubleClicked(plan.ViewObject)
-        process()
-        p3 = self.panel()
-        self.assertIs(p3.obj, plan)
+        p3 = self.edit_panel(plan)
         p3.form.timeSpin.setValue(0.9)
         process()
         self.assertAlmostEqual(plan.Time, 0.9)

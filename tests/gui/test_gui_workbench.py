@@ -152,16 +152,9 @@ class WorkbenchGui(GuiHarness, unittest.TestCase):
         self.assertEqual(self.doc.UndoNames, ["Create rational motion"])
         self.assertEqual(obj.ViewObject.Proxy.__class__.__name__, "ViewProviderMotion")
         # Cancel removes a new motion again
-        self.run_command("RationalMotion_NewMotion")
-        p2 = self.panel()
-        name = p2.obj.Name
-        p2.reject()
-        self.assertIsNone(self.doc.getObject(name))
+        self.assertCancelRemovesNew("RationalMotion_NewMotion")
         # double-click opens the same panel for editing; Cancel restores
-        obj.ViewObject.Proxy.doubleClicked(obj.ViewObject)
-        process()
-        p3 = self.panel()
-        self.assertIs(p3.obj, obj)
+        p3 = self.edit_panel(obj)
         p3.form.v1Edit.setText("7, 7")
         p3.form.v1Edit.textEdited.emit("7, 7")
         process(0.4)
