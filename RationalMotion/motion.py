@@ -350,11 +350,19 @@ class Motion:
     def trajectory(self, point, t_range=None, full=False):
         """The trajectory of the Cartesian ``point`` as an exact :class:`NurbsCurve`.
 
-        Degree ``m``; parameter ``u = t`` on ``t_range``.  ``full=True`` covers the
+        Degree ``m`` in general, lower for special points (the common factor of the
+        homogeneous coordinates is cancelled for exact data); parameter ``u = t`` on
+        ``t_range``.  ``full=True`` covers the
         whole motion t in R + {inf} (see :func:`~RationalMotion.nurbs.curve_from_homogeneous`).
         Raises ValueError if ``v0*`` has a real root in the range.
         """
         polys = self.trajectory_polynomials(point)
+        if self.exact and all(p.is_exact for p in polys):
+            # a special point can have a trajectory of lower degree (a fixed point's is a
+            # point): cancel the common factor of its homogeneous coordinates
+            g = poly_gcd(*polys)
+            if g.degree > 0:
+                polys = [p.exact_div(g) for p in polys]
         return curve_from_homogeneous(polys, None if full else t_range, full=full,
                                       what="trajectory")
 

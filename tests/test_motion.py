@@ -190,6 +190,18 @@ def test_trajectory_is_exact_rational_curve_of_degree_m():
     assert all(isinstance(x, (int, Fraction)) for h in c.exact_homogeneous for x in h)
 
 
+def test_trajectory_of_special_points_has_lower_degree():
+    """The fixed point of a spherical motion stays put; other points have degree 2k."""
+    M = rm.motions.spherical(k=2, seed=3)
+    c = M.trajectory((0, 0, 0), t_range=(-1, 1))
+    assert np.allclose(c.poles, 0)
+    assert M.trajectory((1, 0, 0), t_range=(-1, 1)).degree == 4
+    # a point on the axis of the Darboux motion (rotation about z) oscillates on a line
+    D = rm.motions.darboux(v1=(0, 0, 0), v2=(0, 0, 0), v3=(0, 2, 0))
+    line = D.trajectory((0, 0, 1), t_range=(-1, 1))
+    assert np.allclose(line.poles[:, :2], 0)
+
+
 def test_points_at_infinity_cubic_darboux_share_one_point():
     """m=3, k=1: all trajectories pass through the one point at infinity v(root)."""
     M = rm.motions.cubic_darboux(root=2)
