@@ -26,7 +26,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from .algebra.polynomial import Poly, as_poly
+from .algebra.polynomial import Poly
 from .algebra.quaternion import qmul
 from .motion import Motion
 

@@ -285,11 +285,6 @@ class NurbsSurface:
 
 # ---------------------------------------------------------------------------
 # exact Bernstein machinery
-def _num(x):
-    """Keep ints/Fractions exact, turn everything else into float."""
-    return x if is_exact_number(x) else float(x)
-
-
 def power_to_bernstein(coeffs, t0, t1, degree):
     """Bernstein coefficients of degree ``degree`` on ``[t0, t1]``.
 

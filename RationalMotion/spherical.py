@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from .algebra.polynomial import Poly
 from .algebra.quaternion import qconj, qmul
 from .nurbs import NurbsSurface, check_range, power_to_bernstein, _join_knots
 
@@ -100,7 +99,7 @@ def motion_from_spherical_curve(x):
     4
     """
     import sympy
-    from .algebra.polynomial import Poly, as_poly
+    from .algebra.polynomial import as_poly
     from .motion import Motion
     xs = [as_poly(c, f"x{i}") for i, c in enumerate(x)]
     if len(xs) != 4:

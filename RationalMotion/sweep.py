@@ -27,11 +27,9 @@ passes through infinity there; that is a ValueError naming the root.
 from __future__ import annotations
 
 import warnings
-from fractions import Fraction
-
 import numpy as np
 
-from .algebra.polynomial import Poly, is_exact_number
+from .algebra.polynomial import is_exact_number
 from .nurbs import (NurbsCurve, NurbsSurface, check_range, positive_pieces,
                     power_to_bernstein, _sign_on, _join_knots)
 

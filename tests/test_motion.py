@@ -94,12 +94,13 @@ def test_normalization_example_cubic_polynomial_of_order_two():
     M = rm.Motion.from_dual_quaternion([p.coeffs for p in C.primal],
                                        [p.coeffs for p in C.dual])
     assert (M.order, M.klass) == (2, 1)
-    # trajectories are conics in horizontal planes (vertical Darboux motion)
+    # a vertical Darboux motion: rotation about z with the harmonic axial oscillation
+    # z - p_z = 2 c t / (1 + t^2) = c sin(angle), and planar conic trajectories
+    ts = np.linspace(-3, 3, 9)
     for p in RNG.normal(size=(3, 3)):
-        X = M.apply(np.tile(p, (9, 1)), np.linspace(-3, 3, 9))
-        assert np.allclose(X[:, 2] - X[0, 2], X[:, 2] - X[0, 2])
-        xy = X[:, :2] - X.mean(axis=0)[:2]
-        z = X[:, 2]
+        X = M.apply(np.tile(p, (9, 1)), ts)
+        assert np.allclose(X[:, 2] - p[2], 2 * c * ts / (1 + ts ** 2))
+        assert np.allclose(np.linalg.norm(X[:, :2], axis=1), np.linalg.norm(p[:2]))
         # a planar curve: the points are affinely dependent in 3D (rank 2)
         s = np.linalg.svd(X - X.mean(axis=0), compute_uv=False)
         assert s[2] < 1e-10 * s[0]
