@@ -150,7 +150,9 @@ def test_from_matrix_half_turn_fallback():
     B = [[[1], [0], [0], [0]], [[0, 1], [1], [0], [0]], [[0], [0], [-1], [0]],
          [[0], [0], [0], [-1]]]
     M = rm.Motion.from_matrix(B)
-    assert M.klass == 0 or M.classify()["axis"] is not None
+    assert (M.order, M.klass) == (1, 0)              # a constant rotation: class 0
+    R, _ = M.pose(0.5)
+    assert np.allclose(R, np.diag([1, -1, -1]))
     assert np.allclose(M.apply([0, 1, 2], 3.0), [3, -1, -2])
 
 
