@@ -37,7 +37,7 @@ if FreeCAD.GuiUp:
     import FreeCADGui
     from PySide import QtCore, QtGui
     from . import common
-    _TaskPanel, _ViewProvider, _guarded = (common.TaskPanel, common.ViewProviderBase,
+    _TaskPanel, _ViewProvider, _guarded = (common.TaskPanel, common.EditableViewProvider,
                                            common.guarded)
 else:                       # importable headless (nothing is registered then)
     _TaskPanel = _ViewProvider = object
@@ -112,7 +112,6 @@ def split_link(line):
 # view providers
 class _ViewProviderCurve(_ViewProvider):
     colour = ENVELOPE_COLOUR
-    panel = None
 
     def __init__(self, vobj):
         super().__init__(vobj)
@@ -123,19 +122,6 @@ class _ViewProviderCurve(_ViewProvider):
             vobj.PointSize = 6.0
         except Exception:
             pass
-
-    def setEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        common.show_panel(self.panel(vobj.Object))
-        return True
-
-    def unsetEdit(self, vobj, mode=0):
-        return None
-
-    def doubleClicked(self, vobj):
-        FreeCADGui.ActiveDocument.setEdit(vobj.Object, 0)
-        return True
 
 
 class ViewProviderChainEnvelope(_ViewProviderCurve):
@@ -169,13 +155,8 @@ class ChainEnvelopePanel(_DocumentPanel):
 
     def __init__(self, obj=None, doc=None):
         super().__init__(doc or (obj.Document if obj else None))
-        self.created = obj is None
-        self.transaction_name = "Create chain envelope" if self.created else \
-            "Edit chain envelope"
-        self.open_transaction()
-        if obj is None:
-            obj = make_chain_envelope(self.doc, [(1, -1, 0)])
-        self.obj = obj
+        obj = self.begin(obj, "chain envelope",
+                         lambda: make_chain_envelope(self.doc, [(1, -1, 0)]))
         self._loading = True
         f = self.form
         t = f.linkTable
@@ -288,9 +269,7 @@ class ChainEnvelopePanel(_DocumentPanel):
     # -- OK / Cancel -----------------------------------------------------------------------
     def do_accept(self):
         self.on_links()
-        if not common.status_ok(self.obj, "Fix the links or press Cancel"):
-            return False
-        return True
+        return common.status_ok(self.obj, "Fix the links or press Cancel")
 
 
 class CommandChainEnvelope(common.DocumentCommand):
@@ -325,12 +304,8 @@ class EvolutoidPanel(_DocumentPanel):
 
     def __init__(self, obj=None, doc=None, source=None):
         super().__init__(doc or (obj.Document if obj else None))
-        self.created = obj is None
-        self.transaction_name = "Create evolutoid" if self.created else "Edit evolutoid"
-        self.open_transaction()
-        if obj is None:
-            obj = make_evolutoid(self.doc, source, math.pi / 2, 1)
-        self.obj = obj
+        obj = self.begin(obj, "evolutoid",
+                         lambda: make_evolutoid(self.doc, source, math.pi / 2, 1))
         f = self.form
         f.sourceLabel.setText(_source_text(obj))
         f.betaSpin.setValue(obj.Beta.Value)
@@ -357,9 +332,7 @@ class EvolutoidPanel(_DocumentPanel):
         return ok
 
     def do_accept(self):
-        if not common.status_ok(self.obj, "Change beta or the source, or press Cancel"):
-            return False
-        return True
+        return common.status_ok(self.obj, "Change beta or the source, or press Cancel")
 
 
 class CommandEvolutoid(common.DocumentCommand):

@@ -179,6 +179,15 @@ class TaskPanel:
         self.form = load_ui(self.ui_file)
         self._open = False
 
+    def begin(self, obj, what, make_new):
+        """Open the transaction "Create <what>" (``make_new()`` then makes the object
+        inside it) if obj is None, else "Edit <what>"; sets created and obj, returns obj."""
+        self.created = obj is None
+        self.transaction_name = ("Create " if self.created else "Edit ") + what
+        self.open_transaction()
+        self.obj = make_new() if obj is None else obj
+        return self.obj
+
     def open_transaction(self):
         if self.doc is not None and not self._open:
             self.doc.openTransaction(self.transaction_name)
@@ -290,6 +299,28 @@ class ViewProviderBase:
 
     def __setstate__(self, state):
         return None
+
+
+class EditableViewProvider(ViewProviderBase):
+    """A view provider whose double-click (edit mode 0) opens ``self.panel(obj)``.
+
+    Subclasses define ``panel(obj)``: the task panel, or a callable that builds it
+    (``show_panel`` takes both; a callable is built after an open panel is cancelled).
+    """
+    panel = None
+
+    def setEdit(self, vobj, mode=0):
+        if mode != 0:
+            return None
+        show_panel(self.panel(vobj.Object))
+        return True
+
+    def unsetEdit(self, vobj, mode=0):
+        return None
+
+    def doubleClicked(self, vobj):
+        FreeCADGui.ActiveDocument.setEdit(vobj.Object, 0)
+        return True
 
 
 def status_of(obj):

@@ -33,7 +33,7 @@ if FreeCAD.GuiUp:
     import FreeCADGui
     from PySide import QtCore, QtGui
     from . import common
-    _TaskPanel, _ViewProvider, _guarded = (common.TaskPanel, common.ViewProviderBase,
+    _TaskPanel, _ViewProvider, _guarded = (common.TaskPanel, common.EditableViewProvider,
                                            common.guarded)
 else:                       # importable headless (nothing is registered then)
     _TaskPanel = _ViewProvider = object
@@ -96,18 +96,8 @@ class ViewProviderEquiformMotion(_ViewProvider):
     def setDisplayMode(self, mode):
         return mode
 
-    def setEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        common.show_panel(EquiformMotionPanel(vobj.Object))
-        return True
-
-    def unsetEdit(self, vobj, mode=0):
-        return None
-
-    def doubleClicked(self, vobj):
-        FreeCADGui.ActiveDocument.setEdit(vobj.Object, 0)
-        return True
+    def panel(self, obj):
+        return EquiformMotionPanel(obj)
 
 
 class ViewProviderPolePlan(_ViewProvider):
@@ -220,18 +210,8 @@ class ViewProviderPolePlan(_ViewProvider):
         if list(vobj.LineColorArray) != colours:
             vobj.LineColorArray = colours
 
-    def setEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        common.show_panel(PolePlanPanel(vobj.Object))
-        return True
-
-    def unsetEdit(self, vobj, mode=0):
-        return None
-
-    def doubleClicked(self, vobj):
-        FreeCADGui.ActiveDocument.setEdit(vobj.Object, 0)
-        return True
+    def panel(self, obj):
+        return PolePlanPanel(obj)
 
 
 def _marker_index(kind):
@@ -257,13 +237,8 @@ class EquiformMotionPanel(_TaskPanel):
 
     def __init__(self, obj=None, doc=None):
         super().__init__(doc or (obj.Document if obj else None))
-        self.created = obj is None
-        self.transaction_name = "Create equiform motion" if self.created else \
-            "Edit equiform motion"
-        self.open_transaction()
-        if obj is None:
-            obj = make_equiform_motion(self.doc, "1, 1j", "0, 1")
-        self.obj = obj
+        obj = self.begin(obj, "equiform motion",
+                         lambda: make_equiform_motion(self.doc, "1, 1j", "0, 1"))
         f = self.form
         self.edits = [f.aEdit, f.bEdit, f.dEdit]
         for e, p in zip(self.edits, COEFFICIENT_PROPERTIES):
@@ -309,9 +284,7 @@ class EquiformMotionPanel(_TaskPanel):
 
     def do_accept(self):
         self.on_coefficients()
-        if not common.status_ok(self.obj, "Fix the coefficients or press Cancel"):
-            return False
-        return True
+        return common.status_ok(self.obj, "Fix the coefficients or press Cancel")
 
 
 class CommandEquiformMotion(common.DocumentCommand):
@@ -335,13 +308,11 @@ class PolePlanPanel(_TaskPanel):
 
     def __init__(self, obj=None, doc=None, motions=None):
         super().__init__(doc or (obj.Document if obj else None))
-        self.created = obj is None
-        self.transaction_name = "Create pole plan" if self.created else "Edit pole plan"
-        self.open_transaction()
-        if obj is None:
+
+        def make_new():
             chosen = list(motions) if motions else equiform_motions_in(self.doc)[:MAX_MOTIONS]
-            obj = make_pole_plan(self.doc, chosen, t=0.0)
-        self.obj = obj
+            return make_pole_plan(self.doc, chosen, t=0.0)
+        obj = self.begin(obj, "pole plan", make_new)
         self._loading = True
         f = self.form
         self.fill_list()
@@ -516,9 +487,7 @@ class PolePlanPanel(_TaskPanel):
     # -- OK / Cancel -------------------------------------------------------------------
     def do_accept(self):
         self.timer.stop()
-        if not common.status_ok(self.obj, "Fix it or press Cancel"):
-            return False
-        return True
+        return common.status_ok(self.obj, "Fix it or press Cancel")
 
     def do_reject(self):
         self.timer.stop()

@@ -60,7 +60,7 @@ def preview_polylines(obj, samples):
     return axes, trajectories
 
 
-class ViewProviderMotion(common.ViewProviderBase):
+class ViewProviderMotion(common.EditableViewProvider):
     """Draws the moving frame at Time and a few trajectories (saved files name this class)."""
     icon = "RationalMotion_NewMotion"
     _pending = False
@@ -141,18 +141,8 @@ class ViewProviderMotion(common.ViewProviderBase):
         sep.addChild(coords)
         sep.addChild(ls)
 
-    def setEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        common.show_panel(lambda: MotionPanel(vobj.Object))
-        return True
-
-    def unsetEdit(self, vobj, mode=0):
-        return None
-
-    def doubleClicked(self, vobj):
-        FreeCADGui.ActiveDocument.setEdit(vobj.Object, 0)
-        return True
+    def panel(self, obj):
+        return lambda: MotionPanel(obj)     # built once an open panel is cancelled
 
 
 make.VIEW_PROVIDERS["Motion"] = ViewProviderMotion
@@ -164,12 +154,7 @@ class MotionPanel(common.TaskPanel):
 
     def __init__(self, obj=None, doc=None):
         super().__init__(doc or (obj.Document if obj else None))
-        self.transaction_name = "Edit rational motion" if obj else "Create rational motion"
-        self.open_transaction()
-        if obj is None:
-            obj = make.make_motion(self.doc, "darboux")
-        self.obj = obj
-        self.created = self.transaction_name.startswith("Create")
+        obj = self.begin(obj, "rational motion", lambda: make.make_motion(self.doc, "darboux"))
         f = self.form
         self.edits = [getattr(f, n) for n in EDITS]
         self._loading = True
@@ -325,9 +310,7 @@ class MotionPanel(common.TaskPanel):
         if not self.form.tStartSpin.value() < self.form.tEndSpin.value():
             common.message("the range needs t from < t to; fix the range or Cancel", "warning")
             return False
-        if not common.status_ok(self.obj, "Fix the coefficients or press Cancel"):
-            return False
-        return True
+        return common.status_ok(self.obj, "Fix the coefficients or press Cancel")
 
 
 class CommandNewMotion(common.DocumentCommand):
