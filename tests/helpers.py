@@ -106,3 +106,44 @@ def rational_circle_arc(center, radius, a0, a1, normal_z=True):
 
 def exact_fraction_matrix(B):
     return [[Fraction(x) for x in row] for row in B]
+
+
+# ---------------------------------------------------------------------------
+# planar routes (complex numbers): pole plans (tests/test_equiform.py,
+# tests/freecad/test_fc_poleplan.py) and chain envelopes (tests/test_chains.py,
+# tests/freecad/test_fc_chains.py)
+def circumcircle(z1, z2, z3):
+    """Centre and radius of the circle through three points (real linear algebra)."""
+    M = np.array([[2 * (z2 - z1).real, 2 * (z2 - z1).imag],
+                  [2 * (z3 - z1).real, 2 * (z3 - z1).imag]])
+    r = np.array([abs(z2) ** 2 - abs(z1) ** 2, abs(z3) ** 2 - abs(z1) ** 2])
+    x, y = np.linalg.solve(M, r)
+    m = complex(x, y)
+    return m, abs(z1 - m)
+
+
+def line_intersection(z1, d1, z2, d2):
+    """Intersection of z1 + s d1 and z2 + u d2 (one point, by np.linalg.solve)."""
+    M = np.array([[d1.real, -d2.real], [d1.imag, -d2.imag]])
+    s, _ = np.linalg.solve(M, [(z2 - z1).real, (z2 - z1).imag])
+    return z1 + s * d1
+
+
+def line_T(links, offset, phi):
+    """Point and direction of T(phi), straight from the link vectors (phases in radians)."""
+    E = sum(float(r) * np.exp(1j * (float(w) * phi + d)) for r, w, d in links)
+    return E + offset * 1j * np.exp(1j * phi), np.exp(1j * phi)
+
+
+def intersect(p1, d1, p2, d2):
+    """Intersection of p1 + s d1 and p2 + u d2 by Cramer's rule (works on arrays of phi)."""
+    s = ((p2 - p1).real * d2.imag - (p2 - p1).imag * d2.real) / \
+        (d1.real * d2.imag - d1.imag * d2.real)
+    return p1 + s * d1
+
+
+def richardson_envelope(links, offset, phi, h=1e-3):
+    """lim T(phi - h) ^ T(phi + h), Richardson-extrapolated (error O(h^4)), complex."""
+    def X(hh):
+        return intersect(*line_T(links, offset, phi - hh), *line_T(links, offset, phi + hh))
+    return (4 * X(h / 2) - X(h)) / 3

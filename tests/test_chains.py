@@ -16,6 +16,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 import RationalMotion.chains as chains
+from helpers import line_T, richardson_envelope
 from RationalMotion.chains import (Chain, PlanarCurve, characteristic_root,
                                    characteristic_roots, evolutoid, iterated_evolutoid,
                                    point_evolutoids, similar_evolutoids, similarity,
@@ -23,24 +24,10 @@ from RationalMotion.chains import (Chain, PlanarCurve, characteristic_root,
 
 
 # ---------------------------------------------------------------------------
-# independent routes
-def line_T(links, offset, phi):
-    """Point and direction of T(phi), straight from the definition of the chain."""
-    E = sum(float(r) * np.exp(1j * (float(w) * phi + d)) for r, w, d in links)
-    return E + offset * 1j * np.exp(1j * phi), np.exp(1j * phi)
-
-
-def intersect(p1, d1, p2, d2):
-    s = ((p2 - p1).real * d2.imag - (p2 - p1).imag * d2.real) / \
-        (d1.real * d2.imag - d1.imag * d2.real)
-    return p1 + s * d1
-
-
+# independent routes (line_T and richardson_envelope: tests/helpers.py)
 def numeric_envelope(links, offset, phi, h=1e-3):
-    """lim T(phi - h) ^ T(phi + h), Richardson-extrapolated (error O(h^4))."""
-    def X(hh):
-        return intersect(*line_T(links, offset, phi - hh), *line_T(links, offset, phi + hh))
-    z = (4 * X(h / 2) - X(h)) / 3
+    """lim T(phi - h) ^ T(phi + h), Richardson-extrapolated (error O(h^4)), as (x, y)."""
+    z = richardson_envelope(links, offset, phi, h)
     return np.stack([z.real, z.imag], axis=-1)
 
 

@@ -18,6 +18,7 @@ from hypothesis import HealthCheck, assume, event, given, settings
 from hypothesis import strategies as st
 
 import RationalMotion.equiform as eq
+from helpers import circumcircle, line_intersection
 from RationalMotion.equiform import (Circle, EquiformMotion, Line, PolePlan, SpecialPoint,
                                      TargetLine, check_plan, is_finite_point)
 
@@ -60,23 +61,7 @@ def num_velocity_seen_from(ref, obs, z, t):
     return d5(lambda s: obs.local(ref.pos(zp, s), s), t)
 
 
-def circumcircle(z1, z2, z3):
-    """Centre and radius of the circle through three points (real linear algebra)."""
-    M = np.array([[2 * (z2 - z1).real, 2 * (z2 - z1).imag],
-                  [2 * (z3 - z1).real, 2 * (z3 - z1).imag]])
-    r = np.array([abs(z2) ** 2 - abs(z1) ** 2, abs(z3) ** 2 - abs(z1) ** 2])
-    x, y = np.linalg.solve(M, r)
-    m = complex(x, y)
-    return m, abs(z1 - m)
-
-
-def line_intersection(z1, d1, z2, d2):
-    """Intersection of z1 + s d1 and z2 + u d2."""
-    M = np.array([[d1.real, -d2.real], [d1.imag, -d2.imag]])
-    s, _ = np.linalg.solve(M, [(z2 - z1).real, (z2 - z1).imag])
-    return z1 + s * d1
-
-
+# circumcircle and line_intersection: tests/helpers.py
 def dist_to_line(q, z, d):
     return abs(((q - z) * np.conj(d)).imag) / abs(d)
 

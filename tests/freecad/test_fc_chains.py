@@ -23,6 +23,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
+TESTS = os.path.dirname(HERE)
+if TESTS not in sys.path:
+    sys.path.insert(0, TESTS)
 
 import numpy as np                                                   # noqa: E402
 
@@ -31,32 +34,14 @@ import Part                                                          # noqa: E40
 
 from RationalMotion import chains as ch                              # noqa: E402
 from RationalMotion.app import chain_objects as co                   # noqa: E402
+from helpers import richardson_envelope                              # noqa: E402
 
 V = FreeCAD.Vector
 TOL = 1e-9                 # relative to the size of the curve
 
 
 # ---------------------------------------------------------------------------
-# independent routes
-def line_T(links, offset, phi):
-    """Point and direction of T(phi), straight from the link vectors (phases in radians)."""
-    E = sum(float(r) * np.exp(1j * (float(w) * phi + d)) for r, w, d in links)
-    return E + offset * 1j * np.exp(1j * phi), np.exp(1j * phi)
-
-
-def intersect(p1, d1, p2, d2):
-    s = ((p2 - p1).real * d2.imag - (p2 - p1).imag * d2.real) / \
-        (d1.real * d2.imag - d1.imag * d2.real)
-    return p1 + s * d1
-
-
-def richardson_envelope(links, offset, phi, h=1e-3):
-    """lim T(phi - h) ^ T(phi + h), Richardson-extrapolated (error O(h^4)), complex."""
-    def X(hh):
-        return intersect(*line_T(links, offset, phi - hh), *line_T(links, offset, phi + hh))
-    return (4 * X(h / 2) - X(h)) / 3
-
-
+# independent routes (richardson_envelope, from line_T and intersect: tests/helpers.py)
 def golden_min(f, a, b, steps=70):
     """min of f on [a, b] by golden-section search (f unimodal there)."""
     g = (math.sqrt(5) - 1) / 2

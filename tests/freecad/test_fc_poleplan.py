@@ -20,6 +20,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 if ROOT not in sys.path:
     sys.path.insert(0, ROOT)
+TESTS = os.path.dirname(HERE)
+if TESTS not in sys.path:
+    sys.path.insert(0, TESTS)
 
 import numpy as np                                                   # noqa: E402
 
@@ -27,6 +30,7 @@ import FreeCAD                                                       # noqa: E40
 
 from RationalMotion import equiform as eq                            # noqa: E402
 from RationalMotion.app import equiform_objects as eo               # noqa: E402
+from helpers import circumcircle, line_intersection as intersect     # noqa: E402
 
 P = np.polynomial.polynomial
 
@@ -50,21 +54,7 @@ def velocity(a, b, z, t, h=1e-4):
     return (-pos(t + 2 * h) + 8 * pos(t + h) - 8 * pos(t - h) + pos(t - 2 * h)) / (12 * h)
 
 
-def circumcircle(z1, z2, z3):
-    M = np.array([[2 * (z2 - z1).real, 2 * (z2 - z1).imag],
-                  [2 * (z3 - z1).real, 2 * (z3 - z1).imag]])
-    r = np.array([abs(z2) ** 2 - abs(z1) ** 2, abs(z3) ** 2 - abs(z1) ** 2])
-    x, y = np.linalg.solve(M, r)
-    m = complex(x, y)
-    return m, abs(z1 - m)
-
-
-def intersect(z1, d1, z2, d2):
-    M = np.array([[d1.real, -d2.real], [d1.imag, -d2.imag]])
-    s, _ = np.linalg.solve(M, [(z2 - z1).real, (z2 - z1).imag])
-    return z1 + s * d1
-
-
+# circumcircle and intersect (line_intersection): tests/helpers.py
 def cz(v):
     return complex(v.x, v.y)
 
