@@ -125,6 +125,22 @@ class GuiHarness:
             self.assertIn(text, actions)
             self.assertFalse(actions[text].icon().isNull(), f"{name}: no icon in the toolbar")
 
+    def save_top_view(self, name):
+        """The 3D view from the top, fitted, saved as out/<name>; docs/img/<name> only on
+        request (RM_UPDATE_DOCS=1), so a test run never modifies tracked files."""
+        FreeCADGui.Selection.clearSelection()
+        view = FreeCADGui.ActiveDocument.ActiveView
+        view.viewTop()
+        view.fitAll()
+        process(0.2)
+        paths = [os.path.join(ROOT, "out", name)]
+        if os.environ.get("RM_UPDATE_DOCS") == "1":
+            paths.append(os.path.join(ROOT, "docs", "img", name))
+        for path in paths:
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            view.saveImage(path, 1200, 900, "White")
+            self.assertGreater(os.path.getsize(path), 10000)
+
     def assertNoUnexpected(self):
         bad = [t for lvl, t in self.common.MESSAGES if " failed: " in t]
         self.assertEqual(bad, [], "an unexpected exception reached the user")

@@ -347,18 +347,7 @@ class ChainGui(GuiHarness, unittest.TestCase):
         p = self.panel()
         p.form.phiSlider.setValue(int(1000 * 0.32))      # links, T and a third rolled out
         process()
-        FreeCADGui.Selection.clearSelection()
-        view = FreeCADGui.ActiveDocument.ActiveView
-        view.viewTop()
-        view.fitAll()
-        process(0.2)
-        paths = [os.path.join(ROOT, "out", "chains.png")]
-        if os.environ.get("RM_UPDATE_DOCS") == "1":
-            paths.append(os.path.join(ROOT, "docs", "img", "chains.png"))
-        for path in paths:
-            os.makedirs(os.path.dirname(path), exist_ok=True)
-            view.saveImage(path, 1200, 900, "White")
-            self.assertGreater(os.path.getsize(path), 10000)
+        self.save_top_view("chains.png")
         p.reject()
         self.assertNoUnexpected()
 

@@ -194,20 +194,7 @@ class PolePlanGui(GuiHarness, unittest.TestCase):
         # the picture: top view, fit all
         for o in (m1, m2, m3, extra):
             o.ViewObject.Visibility = False
-        FreeCADGui.Selection.clearSelection()
-        view = FreeCADGui.ActiveDocument.ActiveView
-        view.viewTop()
-        view.fitAll()
-        process(0.2)
-        # docs/img/poleplan.png is refreshed only on request (RM_UPDATE_DOCS=1), so a
-        # test run never modifies tracked files
-        paths = [os.path.join(ROOT, "out", "poleplan.png")]
-        if os.environ.get("RM_UPDATE_DOCS") == "1":
-            paths.append(os.path.join(ROOT, "docs", "img", "poleplan.png"))
-        for path in paths:
-            os.makedirs(os.path.dirname(path), exist_ok=True)
-            view.saveImage(path, 1200, 900, "White")
-            self.assertGreater(os.path.getsize(path), 10000)
+        self.save_top_view("poleplan.png")      # docs/img/poleplan.png only with RM_UPDATE_DOCS=1
         # Cancel of a new plan removes it
         self.run_command("RationalMotion_PolePlan", m1, m2)
         p2 = self.panel()
