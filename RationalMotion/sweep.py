@@ -105,6 +105,24 @@ def _matrix_bezier_pieces(motion, t_range, full):
     return breaks, pieces
 
 
+def _u_data(motion, t_range, full, spline):
+    """``(degree, knots_u, mats)``: the u-direction of the tensor product.
+
+    ``mats`` are the 4x4 control matrices of ``B(t)`` as a B-spline in t with
+    positive ``(B_i)_00``.  A spline motion supplies them itself through
+    ``bspline_matrices(t_range, full)`` (interior knots of multiplicity
+    ``m - r``); a Motion gives Bézier pieces joined at knots of multiplicity m.
+    """
+    if spline:
+        return motion.bspline_matrices(t_range, full)
+    breaks, pieces = matrix_bezier_pieces(motion, t_range, full)
+    m = motion.order
+    mats = list(pieces[0])          # Bernstein matrices of all pieces, joints shared
+    for pc in pieces[1:]:
+        mats += pc[1:]
+    return m, _join_knots(breaks, m), mats
+
+
 def _is_straight(curves):
     """Do all control points of all curves lie on one line (the whole profile straight)?"""
     poles = np.concatenate([c.poles for c in curves])
@@ -139,9 +157,10 @@ def sweep(motion, profile, t_range=None, full=False):
     polygon of several straight edges is not a straight profile.
     """
     from .motion import Motion
-    if not isinstance(motion, Motion):
-        raise ValueError(f"sweep: motion must be a RationalMotion.Motion, got "
-                         f"{type(motion).__name__}")
+    spline = hasattr(motion, "bspline_matrices")
+    if not isinstance(motion, Motion) and not spline:
+        raise ValueError(f"sweep: motion must be a RationalMotion.Motion or a spline "
+                         f"motion, got {type(motion).__name__}")
     if isinstance(profile, NurbsCurve):
         curves, single = [profile], True
     else:
@@ -156,13 +175,7 @@ def sweep(motion, profile, t_range=None, full=False):
             if not isinstance(c, NurbsCurve):
                 raise ValueError(f"sweep: profile entries must be NurbsCurve, got "
                                  f"{type(c).__name__}")
-    breaks, pieces = matrix_bezier_pieces(motion, t_range, full)
-    m = motion.order
-    knots_u = _join_knots(breaks, m)
-    # the rows of the tensor product: Bernstein matrices of all pieces, joints shared
-    mats = list(pieces[0])
-    for pc in pieces[1:]:
-        mats += pc[1:]
+    m, knots_u, mats = _u_data(motion, t_range, full, spline)
     exact_B = all(is_exact_number(x) for Bi in mats for row in Bi for x in row)
     Bf = np.array([[[float(x) for x in row] for row in Bi] for Bi in mats])   # (nu, 4, 4)
     out = []
