@@ -20,9 +20,20 @@ __all__ = ["line", "arc", "circle", "ellipse", "bspline"]
 
 
 def _frame(center, xdir, normal):
+    """The profile's frame ``(c, x, y)``: ``x`` is ``xdir`` projected into the plane.
+
+    ``xdir=None`` (the default of every constructor) takes the world x-axis
+    projected into the plane of ``normal``, or the world y-axis where the normal
+    is (almost) the x-axis: any direction perpendicular to the normal will do.
+
+    >>> c, x, y = _frame((0, 0, 0), None, (1, 0, 0))
+    >>> [float(v) for v in x], [float(v) for v in y]
+    ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0])
+    """
     c = np.asarray(center, dtype=float)
     n = np.asarray(normal, dtype=float)
-    x = np.asarray(xdir, dtype=float)
+    given = xdir is not None
+    x = np.asarray(xdir if given else (1, 0, 0), dtype=float)
     if c.shape != (3,) or n.shape != (3,) or x.shape != (3,):
         raise ValueError("center, xdir and normal must be 3-vectors")
     if not (np.all(np.isfinite(c)) and np.all(np.isfinite(n)) and np.all(np.isfinite(x))):
@@ -31,9 +42,20 @@ def _frame(center, xdir, normal):
     if nn == 0:
         raise ValueError("normal must be non-zero")
     n = n / nn
-    x = x - (x @ n) * n
-    if np.linalg.norm(x) < 1e-12:
-        raise ValueError("xdir must not be parallel to the normal")
+    xn = np.linalg.norm(x)
+    if xn == 0:
+        raise ValueError("xdir must be non-zero (or None for any direction perpendicular "
+                         "to the normal)")
+    x = x / xn
+    p = x - (x @ n) * n
+    if not given and np.linalg.norm(p) < 1e-6:
+        x = np.array([0.0, 1.0, 0.0])     # the normal is (almost) the x-axis
+        p = x - (x @ n) * n
+    if np.linalg.norm(p) < 1e-12:
+        raise ValueError("xdir must not be parallel to the normal: give an xdir "
+                         "perpendicular to it, or leave xdir out (None)")
+    x = p / np.linalg.norm(p)
+    x = x - (x @ n) * n                   # once more: perpendicular to rounding
     x = x / np.linalg.norm(x)
     return c, x, np.cross(n, x)
 
@@ -48,10 +70,16 @@ def line(p0, p1):
     return NurbsCurve(1, [0, 0, 1, 1], P)
 
 
-def circle(center=(0, 0, 0), radius=1.0, normal=(0, 0, 1), xdir=(1, 0, 0)):
+def circle(center=(0, 0, 0), radius=1.0, normal=(0, 0, 1), xdir=None):
     """The full circle, exact: ``((1 - s^2), 2 s) / (1 + s^2)`` over s in R + {inf}.
 
     Degree 2, 9 poles, parameter u in [-1, 3] (u = 0 at angle 0, u = 2 at angle pi).
+    Angle 0 is ``xdir`` (projected into the plane); ``xdir=None`` takes any direction
+    perpendicular to ``normal`` (the world x-axis projected, or the y-axis).
+
+    >>> c = circle(center=(0, 0.3, 0), radius=0.5, normal=(1, 0, 0))
+    >>> [round(float(v), 12) for v in c.evaluate(0.0)]
+    [0.0, 0.8, 0.0]
     """
     if not radius > 0:
         raise ValueError(f"circle: radius must be > 0, got {radius!r}")
@@ -59,7 +87,7 @@ def circle(center=(0, 0, 0), radius=1.0, normal=(0, 0, 1), xdir=(1, 0, 0)):
     return _placed(unit, center, radius, radius, normal, xdir)
 
 
-def ellipse(center=(0, 0, 0), a=2.0, b=1.0, normal=(0, 0, 1), xdir=(1, 0, 0)):
+def ellipse(center=(0, 0, 0), a=2.0, b=1.0, normal=(0, 0, 1), xdir=None):
     """The full ellipse with semi-axes ``a`` (along xdir) and ``b``, exact (as :func:`circle`)."""
     if not (a > 0 and b > 0):
         raise ValueError(f"ellipse: semi-axes must be > 0, got a={a!r}, b={b!r}")
@@ -68,7 +96,7 @@ def ellipse(center=(0, 0, 0), a=2.0, b=1.0, normal=(0, 0, 1), xdir=(1, 0, 0)):
 
 
 def arc(center=(0, 0, 0), radius=1.0, start=0.0, end=math.pi / 2, normal=(0, 0, 1),
-        xdir=(1, 0, 0)):
+        xdir=None):
     """The circular arc from angle ``start`` to ``end`` (radians, end > start, < 2 pi).
 
     Exact rational quadratic pieces, one per quarter turn or less.  The knots sit at

@@ -147,3 +147,205 @@ def richardson_envelope(links, offset, phi, h=1e-3):
     def X(hh):
         return intersect(*line_T(links, offset, phi - hh), *line_T(links, offset, phi + hh))
     return (4 * X(h / 2) - X(h)) / 3
+
+
+# ----------------------------------------------------------------------------- README blocks
+# The tested-documentation convention (tests/test_readme.py, tests/freecad/test_fc_readme.py):
+# every fenced code block of README.md (and docs/*.md) is parsed at test time.
+#   ```python   run.  Kind: "ocp" if it imports RationalMotion.ocp / cadquery / OCP,
+#               "freecad" if it imports FreeCAD, FreeCADGui, Part or Sketcher, else "core".
+#   ```sh       (sh, bash, shell, console) not run; its `make` targets and paths are checked.
+#   other       (no language, text, ...) not code.
+# Python blocks of one section (text between two headings) with the same kind share one
+# namespace and run in order.  An HTML comment in the text before a block changes that:
+#   <!-- test: continue -->      share the namespace of the previous Python block (any section)
+#   <!-- test: fresh -->         start a new namespace even inside a section
+#   <!-- test: skip REASON -->   do not run this block (a reason is required)
+# Statement checks: `print(...)  # TEXT` must print a prefix of TEXT (up to ":", ";",
+# "," or " ("), and `EXPR  # == OTHER` must be numerically equal to OTHER (1e-12).
+import re as _re
+
+_PY_LANGS = {"python", "py", "python3", "pycon"}
+_SH_LANGS = {"sh", "bash", "shell", "console", "shell-session"}
+_MARK = _re.compile(r"<!--\s*test:\s*(continue|fresh|skip)\b\s*(.*?)\s*-->", _re.S)
+_OCP = _re.compile(r"^\s*(import|from)\s+(RationalMotion\.ocp|cadquery|OCP)\b", _re.M)
+_FC = _re.compile(r"^\s*(import|from)\s+(FreeCAD|FreeCADGui|Part|Sketcher)\b"
+                  r"|^\s*import\s+.*\b(FreeCAD|Part)\b", _re.M)
+
+
+class DocBlock:
+    """One fenced block: file, first code line, section heading, language, kind, source."""
+
+    def __init__(self, path, line, section, lang, source, marks):
+        self.path, self.line, self.section, self.lang = path, line, section, lang
+        self.source, self.marks = source, marks
+        if lang in _PY_LANGS:
+            self.kind = ("ocp" if _OCP.search(source) else
+                         "freecad" if _FC.search(source) else "core")
+        elif lang in _SH_LANGS:
+            self.kind = "shell"
+        else:
+            self.kind = "text"
+        self.skip = next((why for what, why in marks if what == "skip"), None)
+
+    @property
+    def where(self):
+        import os
+        return f"{os.path.basename(self.path)}:{self.line}"
+
+    def __repr__(self):
+        return f"DocBlock({self.where}, {self.kind}, section {self.section!r})"
+
+
+def doc_blocks(path):
+    """Every fenced code block of a Markdown file, in order, with its markers."""
+    with open(path, encoding="utf-8") as f:
+        lines = f.read().split("\n")
+    blocks, section, text, i = [], "(top)", [], 0
+    while i < len(lines):
+        line = lines[i]
+        fence = _re.match(r"^(\s*)(`{3,}|~{3,})\s*([\w+-]*)", line)
+        if fence:
+            indent, tick, lang = len(fence.group(1)), fence.group(2), fence.group(3).lower()
+            body, j = [], i + 1
+            while j < len(lines) and not lines[j].strip().startswith(tick):
+                body.append(lines[j][indent:] if lines[j][:indent].strip() == "" else
+                            lines[j].lstrip())
+                j += 1
+            if j == len(lines):
+                raise ValueError(f"{path}:{i + 1}: unclosed code fence")
+            marks = [(m.group(1), m.group(2)) for m in _MARK.finditer("\n".join(text))]
+            for what, why in marks:
+                if what == "skip" and not why:
+                    raise ValueError(f"{path}:{i + 1}: '<!-- test: skip -->' needs a reason")
+            blocks.append(DocBlock(path, i + 2, section, lang, "\n".join(body) + "\n", marks))
+            text, i = [], j + 1
+            continue
+        heading = _re.match(r"^#{1,6}\s+(.*)", line)
+        if heading:
+            section, text = heading.group(1).strip(), []
+        else:
+            text.append(line)
+        i += 1
+    return blocks
+
+
+_RANK = {"core": 0, "freecad": 1, "ocp": 1}
+
+
+def doc_chains(path):
+    """Python blocks grouped into chains that share one namespace (see the convention).
+
+    Returns a list of ``(kind, [DocBlock, ...])``; skipped blocks are left out (see
+    :func:`doc_blocks`).  Kinds "freecad" and "ocp" never share a namespace.
+    """
+    chains, last = [], None
+    for b in doc_blocks(path):
+        if b.kind not in ("core", "freecad", "ocp") or b.skip is not None:
+            continue
+        what = {m for m, _ in b.marks}
+        join = None
+        if last is not None and "fresh" not in what:
+            kind, members = last
+            if "continue" in what or (members[-1].section == b.section and kind == b.kind):
+                join = last
+        if join is None:
+            if "continue" in what:
+                raise ValueError(f"{b.where}: '<!-- test: continue -->' but no Python block "
+                                 "before it")
+            last = [b.kind, [b]]
+            chains.append(last)
+            continue
+        kind = join[0]
+        if {kind, b.kind} == {"freecad", "ocp"}:
+            raise ValueError(f"{b.where}: a FreeCAD block and an OCP block cannot share a "
+                             "namespace (never load OCP and FreeCAD's Part in one process); "
+                             "put '<!-- test: fresh -->' before it")
+        if _RANK[b.kind] > _RANK[kind]:
+            join[0] = b.kind
+        join[1].append(b)
+    return [(k, m) for k, m in chains]
+
+
+def _comments(source):
+    """{line number: comment text} of a block (tokenize, so '#' in strings is ignored)."""
+    import io
+    import tokenize
+    out = {}
+    try:
+        for tok in tokenize.generate_tokens(io.StringIO(source).readline):
+            if tok.type == tokenize.COMMENT:
+                out[tok.start[0]] = tok.string[1:].strip()
+    except (tokenize.TokenError, IndentationError, SyntaxError):
+        pass
+    return out
+
+
+def _same_value(a, b):
+    try:
+        A = np.asarray(a, dtype=complex)
+        B = np.asarray(b, dtype=complex)
+        scale = max(1.0, float(np.max(np.abs(A), initial=0)), float(np.max(np.abs(B), initial=0)))
+        return A.size > 0 and bool(np.all(np.abs(A - B) <= 1e-12 * scale))
+    except (TypeError, ValueError):
+        return a == b
+
+
+def run_doc_block(block, namespace):
+    """Run one block statement by statement in ``namespace``, with the statement checks.
+
+    Raises AssertionError naming ``file:line`` and the statement on the first failure
+    (an exception of the code, a wrong printed output or a wrong ``# ==`` value).
+    """
+    import ast
+    import contextlib
+    import io
+    import traceback
+    src = block.source
+    try:
+        tree = ast.parse(src, filename=block.where)
+    except SyntaxError as e:
+        raise AssertionError(f"{block.path}:{block.line + (e.lineno or 1) - 1}: syntax error "
+                             f"in the code block: {e.msg}") from None
+    comments = _comments(src)
+    lines = src.split("\n")
+    for stmt in tree.body:
+        first, last = stmt.lineno, stmt.end_lineno
+        where = f"{block.path}:{block.line + first - 1}"
+        text = "\n".join(lines[first - 1:last])
+        comment = comments.get(last, "")
+        is_print = (isinstance(stmt, ast.Expr) and isinstance(stmt.value, ast.Call)
+                    and isinstance(stmt.value.func, ast.Name) and stmt.value.func.id == "print")
+        buf = io.StringIO()
+        try:
+            if isinstance(stmt, ast.Expr) and not is_print:
+                code = compile(ast.Expression(stmt.value), where, "eval")
+                value = eval(code, namespace)
+            else:
+                code = compile(ast.Module([stmt], type_ignores=[]), where, "exec")
+                with contextlib.redirect_stdout(buf):
+                    exec(code, namespace)
+                value = None
+        except Exception:
+            raise AssertionError(f"{where}: this code block fails as written:\n    {text}\n"
+                                 + traceback.format_exc(limit=-3)) from None
+        if is_print and comment:
+            out = buf.getvalue().strip()
+            ok = comment == out or (comment.startswith(out) and out and
+                                    _re.match(r"[:;,]| \(|\s+-", comment[len(out):]))
+            if not ok:
+                raise AssertionError(f"{where}: printed {out!r}, but the comment says the "
+                                     f"output is {comment!r}:\n    {text}\n(fix the code or "
+                                     "the comment; a remark goes on its own line)")
+        elif isinstance(stmt, ast.Expr) and not is_print and comment.startswith("=="):
+            other = comment[2:].split("#")[0].strip()
+            try:
+                expected = eval(other, namespace)
+            except Exception as e:
+                raise AssertionError(f"{where}: the comment '# == {other}' does not evaluate: "
+                                     f"{type(e).__name__}: {e}") from None
+            if not _same_value(value, expected):
+                raise AssertionError(f"{where}: {text.strip()} is {value!r}, but the comment "
+                                     f"says it equals {other} = {expected!r}")
+        if is_print:
+            print(buf.getvalue(), end="")
