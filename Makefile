@@ -4,14 +4,17 @@
 #   make demo     build out/demo.FCStd, out/demo.step, out/demo.png (FreeCAD, headless + xvfb)
 #   make bench    exact sweep vs Part.makeLoft, writes bench/results.md
 #
-# The parts of `make test` one by one: test-core, test-fc-core, test-fc, test-gui, test-ocp.
+# The parts of `make test` one by one: test-core, test-fc-core, test-fc, test-gui, test-ocp;
+# the FreeCAD suites on FreeCAD 1.0 (a Debian 13 chroot, built on first use and cached outside
+# the repository, see .ci/fc1.sh): test-fc1-core, test-fc1, test-fc1-gui (all three: test-fc1-all).
 SHELL := /bin/bash
 ROOT := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
 XVFB := xvfb-run -a -s "-screen 0 1280x1024x24"
 export QTWEBENGINE_CHROMIUM_FLAGS ?= --no-sandbox
 OUT := $(ROOT)/out
 
-.PHONY: all test deps deps-fc test-core test-fc-core test-fc test-gui test-ocp demo bench clean
+.PHONY: all test deps deps-fc deps-fc1 test-core test-fc-core test-fc test-gui test-ocp \
+	test-fc1-core test-fc1 test-fc1-gui test-fc1-all demo bench clean
 
 all: test
 
@@ -20,6 +23,9 @@ deps:
 
 deps-fc:
 	@bash $(ROOT)/.ci/test.sh deps-fc
+
+deps-fc1:
+	@bash $(ROOT)/.ci/test.sh deps-fc1
 
 test: deps
 	@bash $(ROOT)/.ci/test.sh all
@@ -38,6 +44,18 @@ test-gui: deps-fc
 
 test-ocp:
 	@bash $(ROOT)/.ci/test.sh deps-cq ocp
+
+test-fc1-core: deps-fc1
+	@bash $(ROOT)/.ci/test.sh fc1-core
+
+test-fc1: deps-fc1
+	@bash $(ROOT)/.ci/test.sh fc1
+
+test-fc1-gui: deps-fc1
+	@bash $(ROOT)/.ci/test.sh fc1-gui
+
+test-fc1-all: deps-fc1
+	@bash $(ROOT)/.ci/test.sh fc1-core fc1 fc1-gui
 
 # The demo: a FreeCAD document with a profile sketch, a rational motion and its exact
 # Bewegflaeche, exported to STEP; then the GUI (under xvfb) renders an isometric picture.
