@@ -11,3 +11,4 @@ from .motion import Motion  # noqa: F401,E402
 from . import motions  # noqa: F401,E402
 from .sweep import sweep  # noqa: F401,E402
 from . import profiles, spherical, chains, equiform  # noqa: F401,E402
+from .recognition import recognize  # noqa: F401,E402
