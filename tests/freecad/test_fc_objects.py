@@ -425,7 +425,10 @@ class ObjectsCase(unittest.TestCase):
         pts.addGeometry(Part.Point(V(1, 1, 0)))
         self.doc.recompute()
         s3 = app.make_sweep(self.doc, m, pts)
-        self.assertIn("needs edges", s3.Status)
+        # 0.20: the sketch's shape is empty; 1.0: it is the vertex: both say what to draw
+        self.assertIn("Invalid", s3.Status)
+        self.assertIn("a profile needs", s3.Status)
+        self.assertIn("lines, arcs", s3.Status)
         self.assertTrue(s3.Shape.isNull())
         s4 = app.make_sweep(self.doc, m, sk)
         self.assertEqual(s4.Status, "OK")
