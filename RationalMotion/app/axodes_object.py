@@ -70,6 +70,7 @@ class AxodesProxy(ProxyBase):
         from . import part
         try:
             require_t_range(obj)
+            part.check_t_range(obj.TStart, obj.TEnd, "the range TStart..TEnd")
             if obj.Length.Value <= 0:
                 raise ValueError(f"Length={obj.Length} must be positive")
             surfaces = axode_surfaces(obj.Motion, (obj.TStart, obj.TEnd), obj.Length.Value,
@@ -78,7 +79,7 @@ class AxodesProxy(ProxyBase):
             if shape.isNull() or not shape.isValid():
                 raise ValueError("OCC reports the axode faces as invalid")
         except Exception as e:          # no exception may escape a recompute
-            set_invalid(obj, e)
+            set_invalid(obj, part.own_words(e, "the axodes"))
             return
         replace_shape(obj, shape)
         set_status(obj, STATUS_OK)

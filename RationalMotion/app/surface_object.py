@@ -33,10 +33,12 @@ def profile_curves(profile_links):
             raise ValueError("a profile link points to a deleted object; select the profile "
                              "again")
         shape = linked_shape(obj, subs)
+        names = subs if subs and all(x.startswith("Edge") for x in subs) else None
         try:
-            curves += list(part.profile_from_shape(shape))
+            curves += list(part.profile_from_shape(shape, label=f"profile '{obj.Label}'",
+                                                   edge_names=names))
         except ValueError as e:
-            raise ValueError(f"profile '{obj.Label}': {e}") from None
+            raise ValueError(str(e).replace("profile_from_shape: ", "", 1)) from None
     return curves
 
 
@@ -115,26 +117,38 @@ class MotionSurfaceProxy(ProxyBase):
         pass
 
     def execute(self, obj):
+        """Rebuild the shape; every refusal happens before OCC is called (see part.py,
+        "What each OCC call is protected from"), every failure keeps the old shape."""
         from . import part
         start = time.perf_counter()
         try:
             if obj.Motion is None:
                 raise ValueError("no Motion linked; set the Motion property")
             require_t_range(obj, obj.WholeMotion)
-            core_motion(obj.Motion)     # a bad motion is named before the profile
+            if not obj.WholeMotion:
+                part.check_t_range(obj.TStart, obj.TEnd, "the range TStart..TEnd")
+            M = core_motion(obj.Motion)     # a bad motion is named before the profile
+            part.check_degree(getattr(M, "order", 0),
+                              f"the motion '{obj.Motion.Label}' (its order m is the "
+                              "surface's degree in t)")
             curves = profile_curves(obj.Profile)
+            for k, c in enumerate(curves):
+                part.check_degree(c.degree, f"profile edge {k + 1}")
             chunks = 10 if len(curves) >= preferences()["progress_threshold"] else 1
             with progress(f"Bewegfläche {obj.Label}", chunks) as step:
                 surfaces, notes = sweep_surfaces(obj.Motion, curves, (obj.TStart, obj.TEnd),
                                                  obj.WholeMotion, step, chunks)
-            shape = part.to_shape(surfaces, mode=obj.Mode)
+            shape_notes = []
+            shape = part.to_shape(surfaces, mode=obj.Mode, notes=shape_notes)
+            notes = list(notes) + shape_notes
             if shape.isNull():
                 raise ValueError("the sweep gave an empty shape")
-            if not shape.isValid():
-                raise ValueError("OCC reports the swept shape as invalid (check the profile "
+            # shells and solids were checked by to_shape (valid, else sewn and checked)
+            if obj.Mode == "faces" and not shape.isValid():
+                raise ValueError("OCC reports the swept faces as invalid (check the profile "
                                  "for tiny or overlapping edges)")
         except Exception as e:          # no exception may escape a recompute
-            set_invalid(obj, e)
+            set_invalid(obj, part.own_words(e, "the Bewegflaeche"))
             return
         replace_shape(obj, shape)
         degs = sorted({(s.degree_u, s.degree_v) for s in surfaces})

@@ -6,6 +6,8 @@ m, the order of the motion (seed 000, Satz 6).  The point is a linked vertex
 (or an object with a single vertex, such as a Draft point) or, if nothing is
 linked, the ``Position`` property.
 """
+import numpy as np
+
 import FreeCAD
 
 from .common import (ProxyBase, add_property, set_status, linked_shape, transform_curve,
@@ -82,6 +84,12 @@ class TrajectoryProxy(ProxyBase):
         import Part
         try:
             require_t_range(obj, obj.WholeMotion)
+            if not obj.WholeMotion:       # OCC spins on ranges doubles cannot resolve
+                part.check_t_range(obj.TStart, obj.TEnd, "the range TStart..TEnd")
+            M = core_motion(obj.Motion)
+            part.check_degree(getattr(M, "order", 0),
+                              f"the trajectory under '{obj.Motion.Label}' (degree m, the "
+                              "motion's order)")
             link = obj.Point
             if link is not None and link[0] is not None:
                 point = point_of(link)
@@ -89,12 +97,17 @@ class TrajectoryProxy(ProxyBase):
                 point = obj.Position
             curves = trajectory_curve(obj.Motion, point, (obj.TStart, obj.TEnd),
                                       obj.WholeMotion)
+            for c in curves:
+                if np.abs(np.diff(c.poles, axis=0)).sum() < part.OCC_CONFUSION:
+                    raise ValueError("the point moves less than OCC's tolerance "
+                                     f"{part.OCC_CONFUSION:g} over this t-range (its "
+                                     "trajectory would be a degenerate edge); widen the range")
             edges = [part.to_edge(c) for c in curves]
             shape = Part.Wire(edges) if len(edges) > 1 else edges[0]
             if not shape.isValid():
                 raise ValueError("OCC reports the trajectory edge as invalid")
         except Exception as e:          # no exception may escape a recompute
-            set_invalid(obj, e)
+            set_invalid(obj, part.own_words(e, "the trajectory"))
             return
         replace_shape(obj, shape)
         set_status(obj, STATUS_OK)
