@@ -22,6 +22,12 @@ COEFFICIENT_PROPERTIES = ("D0", "D1", "D2", "D3", "V0", "V1", "V2", "V3")
 RECIPE_PROPERTIES = ("Family", "Order", "Class")
 CUSTOM = "custom"
 GENERIC = "generic"
+# where the coefficients come from: typed as eq. 22 data, or derived from a 4x4 matrix
+# polynomial (Satz 3, Motion.from_matrix) or a dual quaternion (Motion.from_dual_quaternion)
+NORMAL_FORM, MATRIX, DUAL_QUATERNION = "normal form", "matrix", "dual quaternion"
+INPUTS = [NORMAL_FORM, MATRIX, DUAL_QUATERNION]
+SOURCE_PROPERTIES = {MATRIX: "MatrixEntries", DUAL_QUATERNION: "DualQuaternionParts"}
+SOURCE_SIZES = {MATRIX: 16, DUAL_QUATERNION: 8}
 
 
 def family_names():
@@ -54,6 +60,53 @@ def core_motion(obj):
     if getattr(getattr(obj, "Proxy", None), "Type", None) != "Motion":
         raise ValueError(f"'{obj.Label}' is not a Rational Motion (Motion object expected)")
     return motion_from_texts(coefficient_texts(obj))
+
+
+def matrix_entry_name(i, j):
+    return f"B[{i}][{j}]"
+
+
+def dual_quaternion_part_name(n):
+    """Names of the 8 dual-quaternion texts: p0..p3 (primal), q0..q3 (dual part)."""
+    return ("p", "q")[n // 4] + str(n % 4)
+
+
+@functools.lru_cache(maxsize=64)
+def _motion_from_source(kind, texts):
+    if kind not in SOURCE_SIZES:
+        raise ValueError(f"unknown input '{kind}'; choose one of {', '.join(INPUTS)}")
+    if len(texts) != SOURCE_SIZES[kind]:
+        raise ValueError(f"{kind}: expected {SOURCE_SIZES[kind]} polynomial texts, got "
+                         f"{len(texts)}")
+    if kind == MATRIX:
+        B = [[coef.parse_polynomial(texts[4 * i + j], matrix_entry_name(i, j))
+              for j in range(4)] for i in range(4)]
+        return rm.Motion.from_matrix(B)
+    parts = [coef.parse_polynomial(texts[n], dual_quaternion_part_name(n)) for n in range(8)]
+    return rm.Motion.from_dual_quaternion(parts[:4], parts[4:])
+
+
+def motion_from_source(kind, texts):
+    """rm.Motion from the texts of a 4x4 matrix polynomial ``B(t)`` (16 entries, row by
+    row; Satz 3, eq. 10) or a dual quaternion ``P + eps Q`` (p0..p3, q0..q3; eq. 4 and 22).
+
+    Each text is a polynomial, lowest degree first.  ValueError names the bad entry.
+
+    >>> motion_from_source("dual quaternion", ["1, 0, 1", "0", "0", "0",
+    ...                                        "0", "0", "0", "0, 2"]).order
+    2
+    """
+    return _motion_from_source(kind, tuple(str(x) for x in texts))
+
+
+def source_texts(motion, kind):
+    """The texts of ``motion`` as a 4x4 matrix polynomial or a dual quaternion."""
+    if kind == MATRIX:
+        return [coef.format_polynomial(p) for row in motion.matrix_polynomials() for p in row]
+    if kind == DUAL_QUATERNION:
+        P, Q = motion.dual_quaternion()
+        return [coef.format_polynomial(p) for p in list(P) + list(Q)]
+    raise ValueError(f"unknown input '{kind}'; choose one of {', '.join(INPUTS)}")
 
 
 def motion_texts(motion):
@@ -154,6 +207,20 @@ class MotionProxy(ProxyBase):
         for i in (1, 2, 3):
             add_property(obj, "App::PropertyString", f"V{i}", "Coefficients",
                          f"Translation part v{i}(t), lowest degree first", "0")
+        add_property(obj, "App::PropertyEnumeration", "Input", "Motion",
+                     "Where the coefficients come from: the normal form (eq. 22, typed or a "
+                     "family), a 4x4 matrix polynomial (Satz 3, MatrixEntries) or a dual "
+                     "quaternion P + eps Q (DualQuaternionParts)")
+        if list(obj.getEnumerationsOfProperty("Input") or []) != INPUTS:
+            with self.busy():
+                obj.Input = INPUTS
+                obj.Input = NORMAL_FORM
+        add_property(obj, "App::PropertyStringList", "MatrixEntries", "Input",
+                     "The 16 entries of B(t), row by row, each a polynomial lowest degree "
+                     "first; first row (B00, 0, 0, 0), B[1:,1:]/B00 a rotation (Satz 3)")
+        add_property(obj, "App::PropertyStringList", "DualQuaternionParts", "Input",
+                     "p0..p3 (primal) then q0..q3 (dual part) of P + eps Q, each a "
+                     "polynomial lowest degree first; Study condition p0 q0 + p.q = 0")
         add_property(obj, "App::PropertyFloat", "TStart", "Range",
                      "Start of the parameter range (previews, default for sweeps)", -1.0)
         add_property(obj, "App::PropertyFloat", "TEnd", "Range",
@@ -184,6 +251,48 @@ class MotionProxy(ProxyBase):
             obj.Family = family if family in family_names() else CUSTOM
             obj.Order, obj.Class = motion.order, motion.klass
 
+    def set_source(self, obj, kind, texts=None):
+        """Derive the coefficients from a matrix polynomial or a dual quaternion.
+
+        ``texts``: the 16 entries of B(t) (row by row) or p0..p3, q0..q3, as texts or
+        coefficient lists; None keeps the stored ones (if none are stored, those of
+        the current motion).  ``kind`` "normal form" only
+        switches the input back.  Returns True on success; on bad input the
+        coefficients are kept and the Status says why (the Report view shows it).
+        """
+        if kind == NORMAL_FORM:
+            with self.busy():
+                obj.Input = NORMAL_FORM
+            return True
+        if kind not in SOURCE_PROPERTIES:
+            raise ValueError(f"unknown input '{kind}'; choose one of {', '.join(INPUTS)}")
+        prop = SOURCE_PROPERTIES[kind]
+        if texts is None:
+            texts = list(getattr(obj, prop))
+            if len(texts) != SOURCE_SIZES[kind]:
+                try:        # nothing typed yet: start from the current motion
+                    texts = source_texts(core_motion(obj), kind)
+                except ValueError:
+                    pass
+        else:
+            texts = [t if isinstance(t, str) else coef.format_polynomial(list(
+                getattr(t, "coeffs", t) if not isinstance(t, (int, float)) else [t]))
+                for t in texts]
+        with self.busy():
+            if list(getattr(obj, prop)) != texts:
+                setattr(obj, prop, texts)
+            obj.Input = kind
+        try:
+            motion = motion_from_source(kind, texts)
+        except ValueError as e:
+            set_status(obj, f"Invalid: {e}; the coefficients were kept", error=True)
+            return False
+        self.set_motion(obj, motion, CUSTOM)
+        with self.busy():
+            obj.Input = kind
+        obj.touch()
+        return True
+
     def set_recipe(self, obj, family, order=None, klass=None):
         """Regenerate the coefficients from a family (and Order/Class for 'generic').
 
@@ -196,6 +305,8 @@ class MotionProxy(ProxyBase):
             with self.busy():
                 obj.Family = CUSTOM
             return True
+        with self.busy():
+            obj.Input = NORMAL_FORM
         try:
             motion = family_motion(family, order, klass)
         except ValueError as e:
@@ -214,13 +325,27 @@ class MotionProxy(ProxyBase):
             self.set_recipe(obj, obj.Family)
         elif prop in ("Order", "Class"):
             self.set_recipe(obj, GENERIC)
-        elif prop in COEFFICIENT_PROPERTIES and obj.Family != CUSTOM:
+        elif prop in COEFFICIENT_PROPERTIES:
             with self.busy():
-                obj.Family = CUSTOM
+                if obj.Family != CUSTOM:
+                    obj.Family = CUSTOM
+                if obj.Input != NORMAL_FORM:     # typed coefficients override the source
+                    obj.Input = NORMAL_FORM
+        elif prop == "Input" and obj.Input != NORMAL_FORM:
+            self.set_source(obj, obj.Input)
+        elif prop in SOURCE_PROPERTIES.values() and \
+                SOURCE_PROPERTIES.get(obj.Input) == prop:
+            self.set_source(obj, obj.Input)
 
     # -- recompute -------------------------------------------------------------
     def execute(self, obj):
         try:
+            if obj.Input != NORMAL_FORM:
+                # the stored source must still give these coefficients (old files, macros)
+                motion = motion_from_source(obj.Input,
+                                            list(getattr(obj, SOURCE_PROPERTIES[obj.Input])))
+                if motion_texts(motion) != list(coefficient_texts(obj)):
+                    self.set_motion(obj, motion, CUSTOM)
             M = core_motion(obj)
             require_t_range(obj)
             text = describe(self.classify(obj))

@@ -3,7 +3,10 @@
 The panel creates the Motion at once (inside one undo transaction) so the
 preview draws in the 3D view while the user chooses order m, class k and a
 family (or "generic"), and edits the coefficients; the classification (true m
-and k after normalization, seed 000 Satz 6/7) is shown live.  OK commits,
+and k after normalization, seed 000 Satz 6/7) is shown live.  "Given as"
+switches the input to a 4x4 matrix polynomial B(t) (Satz 3, Motion.from_matrix)
+or a dual quaternion P + eps Q (Motion.from_dual_quaternion); the object keeps
+those texts (MatrixEntries / DualQuaternionParts) and derives the coefficients.  OK commits,
 Cancel removes the object.  Double-clicking a Motion opens the same panel.
 """
 import numpy as np
@@ -16,10 +19,15 @@ from RationalMotion.app import make
 from RationalMotion.app.common import preferences
 from RationalMotion.app.motion_object import (COEFFICIENT_PROPERTIES, CUSTOM, GENERIC,
                                               family_names, family_order_class,
-                                              motion_from_texts, describe, core_motion)
+                                              motion_from_texts, describe, core_motion,
+                                              INPUTS, NORMAL_FORM, MATRIX, DUAL_QUATERNION,
+                                              SOURCE_PROPERTIES, SOURCE_SIZES,
+                                              motion_from_source, source_texts)
 from . import common
 
 EDITS = ("d0Edit", "d1Edit", "d2Edit", "d3Edit", "v0Edit", "v1Edit", "v2Edit", "v3Edit")
+SOURCE_EDITS = {MATRIX: tuple(f"m{i}{j}Edit" for i in range(4) for j in range(4)),
+                DUAL_QUATERNION: tuple(f"{c}{n}Edit" for c in "pq" for n in range(4))}
 PREVIEW_PROPS = set(COEFFICIENT_PROPERTIES) | {"Time", "TStart", "TEnd", "FixedFrame",
                                               "PreviewScale", "Status"}
 
@@ -157,6 +165,8 @@ class MotionPanel(common.TaskPanel):
         obj = self.begin(obj, "rational motion", lambda: make.make_motion(self.doc, "darboux"))
         f = self.form
         self.edits = [getattr(f, n) for n in EDITS]
+        self.source_edits = {k: [getattr(f, n) for n in names]
+                             for k, names in SOURCE_EDITS.items()}
         self._loading = True
         self.load_from_object()
         self._loading = False
@@ -171,6 +181,14 @@ class MotionPanel(common.TaskPanel):
         self.push_timer.timeout.connect(self.push_coefficients)
         for e in self.edits:
             e.textEdited.connect(self.on_coefficients)
+        f.inputCombo.activated.connect(self.on_input)
+        self.source_timer = QtCore.QTimer()
+        self.source_timer.setSingleShot(True)
+        self.source_timer.setInterval(250)
+        self.source_timer.timeout.connect(self.push_source)
+        for edits in self.source_edits.values():
+            for e in edits:
+                e.textEdited.connect(self.on_source_text)
         f.tStartSpin.valueChanged.connect(self.on_range)
         f.tEndSpin.valueChanged.connect(self.on_range)
         f.timeSlider.valueChanged.connect(self.on_time)
@@ -189,6 +207,53 @@ class MotionPanel(common.TaskPanel):
         f.tEndSpin.setValue(o.TEnd)
         f.timeSlider.setValue(common.slider_from_t(o.Time, o.TStart, o.TEnd))
         f.timeLabel.setText(f"t = {o.Time:.4g}")
+        self.load_source()
+
+    def input_kind(self):
+        return self.form.inputCombo.currentText() or NORMAL_FORM
+
+    def load_source(self):
+        """The input combo, the matrix / dual-quaternion texts and which group shows."""
+        f, o = self.form, self.obj
+        kind = o.Input if o.Input in INPUTS else NORMAL_FORM
+        f.inputCombo.setCurrentIndex(INPUTS.index(kind))
+        for k, edits in self.source_edits.items():
+            texts = list(getattr(o, SOURCE_PROPERTIES[k]))
+            if k != kind or len(texts) != SOURCE_SIZES[k]:
+                try:        # show the current motion in this form
+                    texts = source_texts(core_motion(o), k)
+                except ValueError:
+                    texts = [""] * SOURCE_SIZES[k]
+            for e, t in zip(edits, texts):
+                e.setText(t)
+        f.matrixGroup.setVisible(kind == MATRIX)
+        f.dqGroup.setVisible(kind == DUAL_QUATERNION)
+        f.recipeGroup.setEnabled(kind == NORMAL_FORM)
+        for e in self.edits:
+            e.setReadOnly(kind != NORMAL_FORM)
+        self.update_source_status()
+
+    def source_texts_of_panel(self, kind):
+        return [e.text() for e in self.source_edits[kind]]
+
+    def update_source_status(self):
+        """Live order/class of the typed matrix or dual quaternion, or why it is wrong."""
+        lab = self.form.inputStatusLabel
+        kind = self.input_kind()
+        if kind == NORMAL_FORM:
+            lab.setText("")
+            lab.setVisible(False)
+            return True
+        lab.setVisible(True)
+        try:
+            M = motion_from_source(kind, self.source_texts_of_panel(kind))
+        except ValueError as e:
+            lab.setText(f"Invalid: {e}")
+            lab.setStyleSheet("color: #c00000")
+            return False
+        lab.setText(f"{kind}: order m = {M.order}, class k = {M.klass}")
+        lab.setStyleSheet("")
+        return True
 
     def fill_families(self, current):
         """Families of the chosen (m, k), plus generic and custom."""
@@ -253,6 +318,53 @@ class MotionPanel(common.TaskPanel):
 
     def do_reject(self):
         self.push_timer.stop()
+        self.source_timer.stop()
+
+    @common.guarded("Changing the input")
+    def on_input(self, *_):
+        kind = self.input_kind()
+        self.push_timer.stop()
+        self.source_timer.stop()
+        if kind == NORMAL_FORM:
+            self.obj.Proxy.set_source(self.obj, NORMAL_FORM)
+        else:
+            # start from the motion on screen, written in the chosen form
+            texts = source_texts(core_motion(self.obj), kind)
+            self.obj.Proxy.set_source(self.obj, kind, texts)
+            self.doc.recompute()
+        self.reload()
+
+    def reload(self):
+        self._loading = True
+        self.load_from_object()
+        self._loading = False
+        self.update_classification()
+
+    @common.guarded("Editing the input")
+    def on_source_text(self, *_):
+        self.update_source_status()
+        self.source_timer.start()
+
+    @common.guarded("Editing the input")
+    def push_source(self):
+        """Hand the typed matrix / dual quaternion to the object (kept if invalid)."""
+        self.source_timer.stop()
+        kind = self.input_kind()
+        if kind == NORMAL_FORM:
+            return True
+        ok = self.obj.Proxy.set_source(self.obj, kind, self.source_texts_of_panel(kind))
+        if ok:
+            self.doc.recompute()
+            for e, p in zip(self.edits, COEFFICIENT_PROPERTIES):
+                e.setText(getattr(self.obj, p))
+            self._loading = True
+            self.form.orderSpin.setValue(self.obj.Order)
+            self.form.classSpin.setMaximum(max(self.obj.Order // 2, 0))
+            self.form.classSpin.setValue(self.obj.Class)
+            self._loading = False
+            self.update_classification()
+        self.update_source_status()
+        return ok
 
     def apply_recipe(self, family, m, k):
         if family == CUSTOM:
@@ -306,7 +418,13 @@ class MotionPanel(common.TaskPanel):
 
     # -- OK / Cancel -------------------------------------------------------------------
     def do_accept(self):
-        self.push_coefficients()
+        if self.input_kind() != NORMAL_FORM:
+            if not self.push_source():
+                common.message(f"{self.form.inputStatusLabel.text()}; fix the "
+                               f"{self.input_kind()} or press Cancel", "warning")
+                return False
+        else:
+            self.push_coefficients()
         if not self.form.tStartSpin.value() < self.form.tEndSpin.value():
             common.message("the range needs t from < t to; fix the range or Cancel", "warning")
             return False
