@@ -425,6 +425,7 @@ class ChainDrawing:
         self.transform.rotation.setValue(q[0], q[1], q[2], q[3])
 
     def show(self, view):
+        from pivy import coin  # noqa: F401  (FreeCAD 1.0: getSceneGraph needs pivy's types)
         self.remove()
         view.getSceneGraph().addChild(self.root)
         self.view = view
@@ -432,6 +433,7 @@ class ChainDrawing:
     def remove(self):
         if self.view is None:
             return
+        from pivy import coin  # noqa: F401  (else FreeCAD 1.0's getSceneGraph raises)
         try:
             sg = self.view.getSceneGraph()
             if sg.findChild(self.root) >= 0:

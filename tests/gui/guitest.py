@@ -8,10 +8,12 @@ selection (Gui.Selection) and checks at the end that no traceback reached the Re
 view.  The suites say what differs through class attributes and ``close_task_dialog``.
 """
 import os
+import re
 import shutil
 import sys
 import tempfile
 import time
+import warnings
 
 import FreeCAD
 import FreeCADGui
@@ -37,6 +39,14 @@ def report_text():
     return w.toPlainText() if w is not None else ""
 
 
+def without_runner_reports(text):
+    """The Report view text without the test runner's own reports of a failing test
+    ("=====" / "ERROR: test_x" / traceback, up to the next time-stamped line): FreeCAD 1.0
+    shows them there as they happen; they fail their own test, not the product's output."""
+    return re.sub(r"={40,}\n(?:ERROR|FAIL|FAILED): test.*?(?=\n\d\d:\d\d:\d\d  |\Z)", "", text,
+                  flags=re.S)
+
+
 class GuiHarness:
     DOC_NAME = "GuiTest"        # the document each test opens
     TMP_PREFIX = None           # a temporary directory cls.tmp for the class, if set
@@ -44,6 +54,10 @@ class GuiHarness:
 
     @classmethod
     def setUpClass(cls):
+        # deprecated Qt/FreeCAD/numpy calls of the workbench: shown (Python hides them)
+        warnings.filterwarnings("default", category=DeprecationWarning, module="RationalMotion")
+        warnings.filterwarnings("default", category=PendingDeprecationWarning,
+                                module="RationalMotion")
         FreeCADGui.activateWorkbench("RationalMotionWorkbench")
         from RationalMotion.gui import common
         cls.common = common
@@ -147,6 +161,7 @@ class GuiHarness:
 
     # -- finally ---------------------------------------------------------------------------------
     def test_99_report_view_has_no_traceback(self):
-        text = report_text()[self.report_start:]
+        text = without_runner_reports(report_text()[self.report_start:])
         self.assertNotIn("Traceback", text)
         self.assertNotIn("Exception", text)
+        self.assertNotIn("eprecat", text)            # DeprecationWarning, "is deprecated"

@@ -221,6 +221,7 @@ class ChainGui(GuiHarness, unittest.TestCase):
         self.doc.recompute()
         names = sorted(o.Name for o in self.doc.Objects)
         n_undo = len(self.doc.UndoNames)
+        from pivy import coin  # noqa: F401  (FreeCAD 1.0: getSceneGraph needs pivy loaded)
         sg = FreeCADGui.ActiveDocument.ActiveView.getSceneGraph()
         n_children = sg.getNumChildren()
         self.run_command("RationalMotion_AnimateChain", env)
