@@ -422,6 +422,11 @@ class Motion:
         return {"d": [list(p.coeffs) for p in self.d], "v0": list(self.v0.coeffs),
                 "v": [list(p.coeffs) for p in self.v]}
 
+    def split(self, t_range):
+        """``(spherical, translation)``: see :func:`RationalMotion.decomposition.split`."""
+        from .decomposition import split
+        return split(self, t_range)
+
     def __repr__(self):
         return f"Motion(order={self.order}, klass={self.klass}, exact={self.exact})"
 
