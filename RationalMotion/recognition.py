@@ -323,6 +323,7 @@ def recognize(surface, tol=1e-9):
         if result is not None:
             return result
         reasons.append(why)
-        devs.append(dev)
-    raise ValueError(f"not a Bewegfläche within tol={tol:g}: measured deviation "
-                     f"{min(devs):.3g}; " + "; ".join(reasons))
+        if "Folgerung 8" not in why:          # a straight family measures nothing
+            devs.append(dev)
+    measured = f"measured deviation {min(devs):.3g}; " if devs else ""
+    raise ValueError(f"not a Bewegfläche within tol={tol:g}: {measured}" + "; ".join(reasons))
