@@ -47,3 +47,25 @@ except Exception as _exc:                   # never break FreeCAD's start-up
         FreeCAD.Console.PrintLog(f"RationalMotion Init.py: tests not registered ({_exc})\n")
     except Exception:
         pass
+
+
+# Documents saved by a FreeCAD without the workbench lose their proxies (written as None);
+# every shape and property is kept.  When such a document becomes active, give the objects
+# their proxies back (RationalMotion/app/restore.py).  Cheap until an orphan is found.
+class _RationalMotionRestoreObserver:
+    def slotActivateDocument(self, doc):
+        try:
+            if any(getattr(o, "Proxy", 1) is None and "Status" in o.PropertiesList
+                   for o in doc.Objects):
+                from RationalMotion.app.restore import restore_proxies
+                restore_proxies(doc)
+        except Exception as exc:            # never break opening a document
+            import FreeCAD
+            FreeCAD.Console.PrintLog(f"RationalMotion: proxies not restored ({exc})\n")
+
+
+try:
+    import FreeCAD as _fc
+    _fc.addDocumentObserver(_RationalMotionRestoreObserver())
+except Exception:
+    pass

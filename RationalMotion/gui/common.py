@@ -188,18 +188,26 @@ class TaskPanel:
         self.obj = make_new() if obj is None else obj
         return self.obj
 
+    def doc_alive(self):
+        """False once the document was closed under the panel (its Python object then
+        raises ReferenceError on any access)."""
+        try:
+            return self.doc is not None and FreeCAD.listDocuments().get(self.doc.Name) is self.doc
+        except Exception:
+            return False
+
     def open_transaction(self):
-        if self.doc is not None and not self._open:
+        if self.doc_alive() and not self._open:
             self.doc.openTransaction(self.transaction_name)
             self._open = True
 
     def commit(self):
-        if self._open:
+        if self._open and self.doc_alive():
             self.doc.commitTransaction()
             self._open = False
 
     def abort(self):
-        if self._open:
+        if self._open and self.doc_alive():
             self.doc.abortTransaction()
             self._open = False
 
@@ -221,6 +229,10 @@ class TaskPanel:
         pass
 
     def accept(self):
+        if not self.doc_alive():            # the document was closed under the panel
+            self._open = False
+            self.close()
+            return True
         try:
             ok = self.do_accept()
         except Exception:
@@ -235,6 +247,10 @@ class TaskPanel:
         return True
 
     def reject(self):
+        if not self.doc_alive():            # the document was closed under the panel
+            self._open = False
+            self.close()
+            return True
         try:
             self.do_reject()
         except Exception:
