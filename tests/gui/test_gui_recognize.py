@@ -1,0 +1,94 @@
+"""The 'Recognise Bewegfläche' command in the real GUI (under Xvfb), issue 14.
+
+    QTWEBENGINE_CHROMIUM_FLAGS=--no-sandbox xvfb-run -a -s "-screen 0 1280x1024x24" \
+        freecad -P tests/gui -t test_gui_recognize -M .
+
+A Bewegfläche written to STEP and read back is selected as a face (Gui.Selection) and
+recognised: the command creates a Motion of the original order and class, the profile and
+a MotionSurface lying on the imported face (OCC distances), as one undo step.  Faces that
+are no Bewegfläche (a box's plane, a loft) are refused with a message and nothing is
+created.
+"""
+import os
+import unittest
+
+import FreeCAD
+import FreeCADGui
+
+from guitest import GuiHarness, process  # noqa: F401
+
+COMMAND = "RationalMotion_Recognize"
+
+
+class RecognizeGui(GuiHarness, unittest.TestCase):
+    DOC_NAME = "RecognizeGui"
+    TMP_PREFIX = "rm_gui_recognize_"
+
+    def imported(self):
+        import RationalMotion as rm
+        from RationalMotion.app import part
+        M = rm.motions.roeschel_quartic()
+        prof = rm.profiles.arc((3, 0, 0), 1.0, 0.2, 2.8, normal=(0, 1, 0))
+        S = rm.sweep(M, prof, t_range=(-1, 1))
+        path = os.path.join(self.tmp, "surface.step")
+        part.write_step([part.to_shape(S, mode="faces")], path)
+        obj = self.doc.addObject("Part::Feature", "Imported")
+        obj.Shape = part.read_step(path)
+        self.doc.recompute()
+        return obj
+
+    def test_00_command_with_icon(self):
+        self.assertCommandsWithIcons([COMMAND])
+
+    def test_10_recognise_an_imported_face(self):
+        import Part
+        src = self.imported()
+        n = len(self.doc.Objects)
+        self.doc.UndoMode = 1
+        self.run_command(COMMAND, (src, "Face1"))
+        self.assertNoUnexpected()
+        new = self.doc.Objects[n:]
+        self.assertEqual(len(new), 3, [o.Name for o in new])
+        motion = next(o for o in new if getattr(o, "Order", None) is not None)
+        surface = next(o for o in new if o.Name.startswith("RecognisedSurface"))
+        self.assertEqual((motion.Order, motion.Class), (4, 1))
+        self.assertEqual(surface.Status, "OK")
+        face = src.Shape.Faces[0]
+        u0, u1, v0, v1 = face.ParameterRange
+        for u in (u0, 0.5 * (u0 + u1), u1):
+            for v in (v0, 0.5 * (v0 + v1), v1):
+                d = surface.Shape.distToShape(Part.Vertex(face.valueAt(u, v)))[0]
+                self.assertLess(d, 1e-7)
+        self.assertFalse(src.ViewObject.Visibility)
+        self.assertTrue(any("is a Bewegfläche" in t for _, t in self.common.MESSAGES))
+        self.assertEqual([s.Object for s in FreeCADGui.Selection.getSelectionEx()], [surface])
+        self.doc.undo()
+        self.assertEqual(len(self.doc.Objects), n)
+
+    def test_20_refusals(self):
+        box = self.doc.addObject("Part::Box", "Box")
+        c1 = self.doc.addObject("Part::Circle", "C1")
+        e2 = self.doc.addObject("Part::Ellipse", "E2")
+        e2.Placement.Base = FreeCAD.Vector(0.2, 0, 2)
+        e2.MajorRadius, e2.MinorRadius = 3, 1
+        self.doc.recompute()
+        loft = self.doc.addObject("Part::Loft", "Loft")
+        loft.Sections = [c1, e2]
+        self.doc.recompute()
+        n = len(self.doc.Objects)
+        for sel, words in (((box, "Face1"), "B-spline"), ((loft, "Face1"), "deviation"),
+                           (None, "select one B-spline face")):
+            with self.subTest(words=words):
+                self.common.MESSAGES.clear()
+                if sel is None:
+                    self.run_command(COMMAND)
+                else:
+                    self.run_command(COMMAND, sel)
+                self.assertNoUnexpected()
+                self.assertTrue(any(words in t for lvl, t in self.common.MESSAGES
+                                    if lvl == "warning"), self.common.MESSAGES)
+                self.assertEqual(len(self.doc.Objects), n)
+
+
+if __name__ == "__main__":
+    unittest.main()
