@@ -1,15 +1,49 @@
 """Classify motion: report order m, class k, the points at infinity and the type.
 
 Seed 000: Satz 6/7 (order and class), eq. 22 (the m - 2k points at infinity,
-roots of v0*), §6 (spherical, planar and Schönflies motions).
+roots of v0*), §6 (spherical, planar and Schönflies motions).  The split of
+§4 (eq. 22): the spherical motion ``x -> U x / xi`` of order 2k and the
+translation along the origin's path ``v / (v0* xi)`` (exact, over the motion's
+TStart..TEnd; "Draw translation curve" adds it as an edge), and for a Darboux
+motion its planar elliptic motion and harmonic axial oscillation
+(:mod:`RationalMotion.decomposition`).
 """
 import html
 
 import FreeCAD
 import FreeCADGui
 
-from RationalMotion.app.motion_object import classification_text
+from RationalMotion.app.motion_object import classification_text, core_motion
 from . import common
+
+
+def _vec(v):
+    return "(" + ", ".join(f"{float(x):.6g}" for x in v) + ")"
+
+
+def split_text(obj):
+    """Lines describing the split of the Motion object ``obj`` (seed 000 §4, eq. 22)."""
+    from RationalMotion.decomposition import darboux_decomposition
+    M = core_motion(obj)
+    t0, t1 = float(obj.TStart), float(obj.TEnd)
+    lines = [f"spherical part x -> U x / xi: order {2 * M.klass}, class {M.klass}, fixes the "
+             "origin"]
+    try:
+        _, curve = M.split((t0, t1))
+        lines.append(f"translation part v / (v0* xi) on t in [{t0:g}, {t1:g}]: exact "
+                     f"rational B-spline of degree {curve.degree}, {len(curve.poles)} poles")
+    except ValueError as e:
+        lines.append(f"translation part on t in [{t0:g}, {t1:g}]: {e}")
+    if (M.order, M.klass) == (2, 1):
+        D = darboux_decomposition(M)
+        lines += [f"Darboux motion = planar elliptic motion about the axis {_vec(D.axis)}",
+                  f"  + harmonic axial oscillation z = {D.offset:.6g} + {D.amplitude:.6g} "
+                  f"cos(theta - {D.phase:.6g}) along it"]
+    return lines
+
+
+def _html(lines):
+    return "<br>".join(html.escape(s).replace("  ", "&nbsp;&nbsp;") for s in lines)
 
 
 class ClassifyPanel(common.TaskPanel):
@@ -21,6 +55,8 @@ class ClassifyPanel(common.TaskPanel):
         self.lines = []
         common.fill_motion_combo(self.form.motionCombo, self.doc, motion)
         self.form.motionCombo.currentIndexChanged.connect(self.refresh)
+        self.form.drawTranslationButton.clicked.connect(self.draw_translation)
+        self.split_lines = []
         self.refresh()
 
     def getStandardButtons(self):
@@ -38,9 +74,42 @@ class ClassifyPanel(common.TaskPanel):
             except ValueError as e:
                 self.lines = [obj.Label, f"Invalid: {e}"]
                 common.message(f"{obj.Label}: {e}", "warning")
-        self.form.reportText.setHtml("<br>".join(html.escape(s).replace("  ", "&nbsp;&nbsp;")
-                                                 for s in self.lines))
+        self.form.reportText.setHtml(_html(self.lines))
         FreeCAD.Console.PrintMessage("\n".join(self.lines) + "\n")
+        self.split_lines = []
+        if obj is not None:
+            try:
+                self.split_lines = split_text(obj)
+            except ValueError as e:
+                self.split_lines = [f"Invalid: {e}"]
+        self.form.splitText.setHtml(_html(self.split_lines))
+        self.form.drawTranslationButton.setEnabled(obj is not None)
+
+    @common.guarded("Draw translation curve")
+    def draw_translation(self, *_):
+        """The origin's path v / (v0* xi) as an edge (Part::Feature) in the fixed frame."""
+        obj = common.combo_motion(self.form.motionCombo, self.doc)
+        if obj is None:
+            return None
+        from RationalMotion.app import part
+        t0, t1 = float(obj.TStart), float(obj.TEnd)
+        try:
+            _, curve = core_motion(obj).split((t0, t1))
+        except ValueError as e:
+            common.message(f"{obj.Label}: {e}", "warning")
+            return None
+        self.doc.openTransaction("Draw translation curve")
+        try:
+            feature = self.doc.addObject("Part::Feature", "TranslationCurve")
+            feature.Label = f"{obj.Label} translation"
+            feature.Shape = part.to_edge(curve)
+            feature.Placement = obj.FixedFrame
+        except Exception:
+            self.doc.abortTransaction()
+            raise
+        self.doc.commitTransaction()
+        self.doc.recompute()
+        return feature
 
 
 class CommandClassify(common.DocumentCommand):

@@ -7,7 +7,9 @@ A Bewegfläche written to STEP and read back is selected as a face (Gui.Selectio
 recognised: the command creates a Motion of the original order and class, the profile and
 a MotionSurface lying on the imported face (OCC distances), as one undo step.  Faces that
 are no Bewegfläche (a box's plane, a loft) are refused with a message and nothing is
-created.
+created.  The Classify panel shows the split of seed 000 §4 (spherical part + translation,
+and for a Darboux motion the elliptic motion + axial oscillation) and draws the translation
+curve, the origin's path, in the motion's fixed frame.
 """
 import os
 import unittest
@@ -88,6 +90,48 @@ class RecognizeGui(GuiHarness, unittest.TestCase):
                 self.assertTrue(any(words in t for lvl, t in self.common.MESSAGES
                                     if lvl == "warning"), self.common.MESSAGES)
                 self.assertEqual(len(self.doc.Objects), n)
+
+    def test_30_classify_shows_the_split(self):
+        import numpy as np
+        import RationalMotion as rm
+        from RationalMotion import app
+        from RationalMotion.gui import classify_tool
+        m = app.make_motion(self.doc, rm.motions.darboux(), name="Darboux", t_range=(-1, 2))
+        m.FixedFrame = FreeCAD.Placement(FreeCAD.Vector(1, 2, 3),
+                                         FreeCAD.Rotation(FreeCAD.Vector(0, 0, 1), 30))
+        self.doc.recompute()
+        self.run_command("RationalMotion_Classify", m)
+        p = self.panel()
+        self.assertIsInstance(p, classify_tool.ClassifyPanel)
+        text = "\n".join(p.split_lines)
+        self.assertIn("spherical part x -> U x / xi: order 2, class 1", text)
+        self.assertIn("translation part v / (v0* xi) on t in [-1, 2]", text)
+        self.assertIn("planar elliptic motion", text)
+        self.assertIn("harmonic axial oscillation", text)
+        self.assertIn("harmonic axial oscillation", p.form.splitText.toPlainText())
+        n = len(self.doc.Objects)
+        p.form.drawTranslationButton.click()
+        process()
+        self.assertNoUnexpected()
+        self.assertEqual(len(self.doc.Objects), n + 1)
+        edge = self.doc.Objects[-1].Shape.Edges[0]
+        M = rm.motions.darboux()
+        for t in (-1.0, 0.5, 2.0):
+            want = m.FixedFrame.multVec(FreeCAD.Vector(*M.apply([0.0, 0.0, 0.0], t)))
+            self.assertLess((edge.valueAt(t) - want).Length, 1e-9)
+        self.close_task_dialog()
+        # a range through infinity: said in the panel, nothing drawn
+        c = app.make_motion(self.doc, rm.motions.cubic_darboux(root=2), name="Cubic",
+                            t_range=(0, 3))
+        self.run_command("RationalMotion_Classify", c)
+        p = self.panel()
+        self.assertNotIn("Darboux motion =", "\n".join(p.split_lines))
+        n = len(self.doc.Objects)
+        p.form.drawTranslationButton.click()
+        process()
+        self.assertNoUnexpected()
+        self.assertEqual(len(self.doc.Objects), n)
+        self.assertTrue(any(lvl == "warning" for lvl, _ in self.common.MESSAGES))
 
 
 if __name__ == "__main__":
