@@ -108,8 +108,12 @@ def proxy_type(obj):
     return getattr(getattr(obj, "Proxy", None), "Type", None)
 
 
+# proxies that supply a motion (core_motion, classify, pose): typed or through keyframes
+MOTION_TYPES = ("Motion", "KeyframeMotion")
+
+
 def is_motion(obj):
-    return obj is not None and proxy_type(obj) == "Motion"
+    return obj is not None and proxy_type(obj) in MOTION_TYPES
 
 
 class ProxyBase:

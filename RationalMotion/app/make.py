@@ -27,7 +27,7 @@ from .axodes_object import AxodesProxy
 from .common import is_motion
 
 __all__ = ["make_motion", "make_sweep", "make_trajectory", "make_axodes",
-           "VIEW_PROVIDERS"]
+           "make_keyframe_motion", "VIEW_PROVIDERS"]
 
 # Filled by the gui modules on import (kind -> callable(view_object)), so that
 # app/ never imports gui/.  Headless it stays empty and is never used.
@@ -123,6 +123,44 @@ def make_motion(doc=None, motion=None, name="Motion", family=None, order=None, k
         if fixed_frame is not None:
             obj.FixedFrame = fixed_frame
         _attach_view_provider(obj, "Motion")
+        doc.recompute()
+    return obj
+
+
+def make_keyframe_motion(doc=None, objects_or_placements=(), kind="spline", continuity=2,
+                         closed=False, parametrization="poses", params=None, degree=0,
+                         klass=0, name="KeyframeMotion"):
+    """A KeyframeMotion: a motion through the poses of objects (or Placements).
+
+    ``objects_or_placements``: 2 or more document objects with a Placement (LCS,
+    datum coordinate systems, links, Part features, sketches; linked, so moving
+    one recomputes the motion) or FreeCAD Placements.  ``kind`` "spline"
+    (rm.design.spline, ``continuity`` r, ``degree`` k or 0, ``closed``) or
+    "polynomial" (rm.design.interpolate, ``klass`` or 0 for the smallest);
+    ``parametrization`` "poses", "uniform" or "custom" with ``params``.  Raises
+    ValueError for fewer than 2 poses or an object without a Placement.
+    """
+    from .keyframe_object import KeyframeMotionProxy, placement_of, KINDS, PARAMETRIZATIONS
+    doc = _document(doc)
+    items = list(objects_or_placements or [])
+    if len(items) < 2:
+        raise ValueError(f"make_keyframe_motion: a motion through poses needs at least 2 "
+                         f"poses, got {len(items)}; pass 2 or more objects with a Placement "
+                         "(or Placements)")
+    for item in items:
+        placement_of(item)                    # ValueError naming an object without one
+    if kind not in KINDS:
+        raise ValueError(f"make_keyframe_motion: kind '{kind}' unknown; choose one of "
+                         f"{', '.join(KINDS)}")
+    if params is None and parametrization not in PARAMETRIZATIONS:
+        raise ValueError(f"make_keyframe_motion: parametrization '{parametrization}' "
+                         f"unknown; choose one of {', '.join(PARAMETRIZATIONS)}")
+    with transaction(doc, "Create motion through poses"):
+        obj = doc.addObject("App::FeaturePython", name)
+        KeyframeMotionProxy(obj, items, kind=kind, continuity=continuity, closed=closed,
+                            parametrization=parametrization, params=params, degree=degree,
+                            klass=klass)
+        _attach_view_provider(obj, "KeyframeMotion")
         doc.recompute()
     return obj
 

@@ -54,10 +54,14 @@ def motion_from_texts(texts):
 
 
 def core_motion(obj):
-    """The rm.Motion of a Motion object (ValueError naming the bad property)."""
+    """The rm.Motion of a Motion object (ValueError naming the bad property); for a
+    KeyframeMotion its designed motion (an rm.design spline motion or an rm.Motion)."""
     if obj is None:
         raise ValueError("no Motion linked; set the Motion property")
-    if getattr(getattr(obj, "Proxy", None), "Type", None) != "Motion":
+    kind = getattr(getattr(obj, "Proxy", None), "Type", None)
+    if kind == "KeyframeMotion":        # a motion through poses (app/keyframe_object.py)
+        return obj.Proxy.motion(obj)
+    if kind != "Motion":
         raise ValueError(f"'{obj.Label}' is not a Rational Motion (Motion object expected)")
     return motion_from_texts(coefficient_texts(obj))
 

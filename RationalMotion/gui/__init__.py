@@ -13,7 +13,8 @@ import FreeCAD
 # tool modules in toolbar order; optional ones are skipped when absent from this install
 TOOLS = ["motion_tool", "sweep_tool", "trajectory_tool", "classify_tool", "animate_tool",
          "axodes_tool"]
-OPTIONAL_TOOLS = ["equiform_tool", "chain_tool", "spherical_curve_tool", "recognize_tool"]
+OPTIONAL_TOOLS = ["equiform_tool", "chain_tool", "spherical_curve_tool", "keyframe_tool",
+                  "recognize_tool"]
 
 COMMANDS = []          # the kinematics commands (the first toolbar group)
 EXTRA_COMMANDS = []    # commands of the optional tools (after a separator)

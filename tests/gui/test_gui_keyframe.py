@@ -99,5 +99,108 @@ class MotionInputGui(GuiHarness, unittest.TestCase):
         self.assertNoUnexpected()
 
 
+POSES = [((0, 0, 0), ((0, 0, 1), 0)), ((30, 0, 6), ((0, 0, 1), 50)),
+         ((38, 28, 12), ((1, 1, 0), 80)), ((8, 40, 9), ((0, 1, 1), 150)),
+         ((-18, 20, 0), ((1, 0, 0), 210))]
+
+
+class KeyframeGui(GuiHarness, unittest.TestCase):
+    DOC_NAME = "KeyframeGui2"
+
+    def lcs(self):
+        out = []
+        for i, (c, (axis, angle)) in enumerate(POSES):
+            o = self.doc.addObject("PartDesign::CoordinateSystem", f"LCS{i}")
+            o.Placement = FreeCAD.Placement(V(*c), FreeCAD.Rotation(V(*axis), angle))
+            out.append(o)
+        self.doc.recompute()
+        return out
+
+    def test_01_command_with_selected_lcs(self):
+        from RationalMotion.app import make
+        from RationalMotion.gui import keyframe_tool
+        self.assertCommandsWithIcons(["RationalMotion_KeyframeMotion",
+                                      "RationalMotion_SphericalCurve"])
+        lcs = self.lcs()
+        self.run_command("RationalMotion_KeyframeMotion", *lcs[:4])
+        p = self.panel()
+        self.assertIsInstance(p, keyframe_tool.KeyframePanel)
+        f = p.form
+        self.assertEqual(f.keyframeList.count(), 4)
+        self.assertIn("order m = 6, class k = 3", f.resultLabel.text())
+        # continuity 1: order 4, class 2, shown live
+        f.continuitySpin.setValue(1)
+        process()
+        self.assertIn("order m = 4, class k = 2", f.resultLabel.text())
+        f.continuitySpin.setValue(2)
+        # pick the fifth keyframe in the panel
+        FreeCADGui.Selection.clearSelection()
+        FreeCADGui.Selection.addSelection(lcs[4])
+        f.addButton.click()
+        process()
+        self.assertEqual(f.keyframeList.count(), 5)
+        self.assertEqual(list(p.obj.Keyframes), lcs)
+        # polynomial of 5 poses: class 3 (ceil(12/4))
+        f.kindCombo.setCurrentIndex(f.kindCombo.findText("polynomial"))
+        f.kindCombo.activated.emit(f.kindCombo.currentIndex())
+        process()
+        self.assertIn("class k = 3", f.resultLabel.text())
+        f.kindCombo.setCurrentIndex(f.kindCombo.findText("spline"))
+        f.kindCombo.activated.emit(f.kindCombo.currentIndex())
+        f.timeSlider.setValue(400)
+        process()
+        self.assertTrue(p.accept())
+        k = p.obj
+        self.assertEqual((k.Status, k.Order, k.Class, len(k.Keyframes)), ("OK", 6, 3, 5))
+        self.assertIsInstance(k.ViewObject.Proxy, keyframe_tool.ViewProviderKeyframeMotion)
+        # a Bewegfläche of a circle along it, then the picture
+        circle = self.doc.addObject("Part::Circle", "Circle")
+        circle.Radius = 4
+        circle.Placement = FreeCAD.Placement(V(0, 0, 0), FreeCAD.Rotation(V(0, 1, 0), 90))
+        self.doc.recompute()
+        surf = make.make_sweep(self.doc, k, circle)
+        self.assertEqual(surf.Status, "OK")
+        surf.ViewObject.Transparency = 30
+        surf.ViewObject.ShapeColor = (0.55, 0.7, 0.9)
+        for o in lcs:
+            o.ViewObject.Visibility = False     # the preview draws the keyframes' frames
+        circle.ViewObject.Visibility = False
+        process(0.3)
+        # the motion preview's coin nodes: trajectories plus a frame per keyframe
+        from pivy import coin
+        self.assertGreaterEqual(k.ViewObject.Proxy.axes_sep.getNumChildren(), 3 + 5)
+        view = FreeCADGui.ActiveDocument.ActiveView
+        view.viewIsometric()
+        view.fitAll()
+        process(0.3)
+        paths = [os.path.join(ROOT, "out", "gui", "keyframe.png")]
+        if os.environ.get("RM_UPDATE_DOCS") == "1":
+            paths.append(os.path.join(ROOT, "docs", "img", "keyframe.png"))
+        for path in paths:
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            view.saveImage(path, 1200, 900, "White")
+            self.assertGreater(os.path.getsize(path), 10000)
+        # moving a keyframe updates the motion and the surface
+        lcs[2].Placement = FreeCAD.Placement(V(45, 30, 20), FreeCAD.Rotation(V(0, 0, 1), 90))
+        self.doc.recompute()
+        self.assertEqual((k.Status, surf.Status), ("OK", "OK"))
+        self.assertNoUnexpected()
+        del coin
+
+    def test_02_without_placement_and_cancel(self):
+        lcs = self.lcs()
+        group = self.doc.addObject("App::DocumentObjectGroup", "Group")
+        self.run_command("RationalMotion_KeyframeMotion", lcs[0], group)
+        self.assertTrue(any("Group: no Placement" in t for _, t in self.common.MESSAGES))
+        p = self.panel()
+        self.assertEqual(p.form.keyframeList.count(), 1)
+        self.assertIn("at least 2 poses", p.form.resultLabel.text())
+        self.assertFalse(p.accept())                    # stays open: 1 pose is no motion
+        p.reject()
+        self.assertEqual([o for o in self.doc.Objects if o.Name.startswith("Keyframe")], [])
+        self.assertCancelRemovesNew("RationalMotion_KeyframeMotion")
+        self.assertNoUnexpected()
+
+
 if __name__ == "__main__":
     unittest.main()
