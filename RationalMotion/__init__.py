@@ -28,10 +28,13 @@ _LAZY = {
     "chains": ("chains", None),
     "equiform": ("equiform", None),
     "algebra": ("algebra", None),
+    "recognize": ("recognition", "recognize"),
+    "recognition": ("recognition", None),
+    "decomposition": ("decomposition", None),
 }
 
 __all__ = ["NurbsCurve", "NurbsSurface", "curve_from_homogeneous", "Motion", "motions",
-           "sweep", "profiles", "spherical", "chains", "equiform"]
+           "sweep", "profiles", "spherical", "chains", "equiform", "recognize"]
 
 
 def __getattr__(name):

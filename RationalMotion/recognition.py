@@ -64,9 +64,16 @@ class Recognition:
     "v": the surface parameter that is the motion parameter t), ``deviation``
     (largest distance between the surface and ``motion.apply(profile(v), t)``
     at check points, relative to the surface's size), ``order``, ``klass``.
+
+    ``pieces`` is ``[(None, self)]`` for a surface that is one motion in its
+    parameter.  A surface joined from Bézier spans with different
+    parametrizations of the same motion (a whole-motion sweep: ``t = u``, then
+    ``t = 1/(2 - u)``) gives ``[((u0, u1), Recognition), ...]``, one per group
+    of spans; ``motion`` and ``profile`` are then those of the first piece and
+    reproduce the surface on its range.
     """
 
-    def __init__(self, motion, profile, direction, deviation, congruence):
+    def __init__(self, motion, profile, direction, deviation, congruence, pieces=None):
         self.motion = motion
         self.profile = profile
         self.direction = direction
@@ -74,6 +81,7 @@ class Recognition:
         self.congruence = congruence
         self.order = motion.order
         self.klass = motion.klass
+        self.pieces = pieces if pieces is not None else [(None, self)]
 
     def evaluate(self, t, s):
         """The reproduced surface point: ``motion.apply(profile.evaluate(s), t)``."""
@@ -288,6 +296,58 @@ def _recognize_direction(surface, direction, tol):
         f"of order <= {deg} reproduces them: the best deviates by {best[0]:.3g}")
 
 
+def _span_slices(S):
+    """[(u0, u1, row slice)] of the Bézier spans of S in u, or None unless every interior
+    knot has multiplicity >= degree (C0 joins: each span's poles are a block of rows)."""
+    vals, mults = np.unique(S.knots_u, return_counts=True)
+    if len(vals) <= 2 or any(k < S.degree_u for k in mults[1:-1]):
+        return None
+    out, start, m = [], 0, S.degree_u
+    for a, b, k in zip(vals[:-1], vals[1:], list(mults[1:-1]) + [m + 1]):
+        out.append((float(a), float(b), start))
+        start += k
+    return [(a, b, slice(r, r + m + 1)) for a, b, r in out]
+
+
+def _sub_surface(S, first, last, spans):
+    """The spans first..last of S (C0 joins) as one surface."""
+    m = S.degree_u
+    rows = slice(spans[first][2].start, spans[last][2].stop)
+    knots = [spans[first][0]] * (m + 1)
+    for a, _, _ in spans[first + 1:last + 1]:
+        knots += [a] * m
+    knots += [spans[last][1]] * (m + 1)
+    return NurbsSurface(m, S.degree_v, knots, S.knots_v, S.poles[rows], S.weights[rows])
+
+
+def _recognize_pieces(surface, direction, tol):
+    """Groups of Bézier spans, each one motion in u (see Recognition.pieces), or None."""
+    S = surface if direction == "u" else _transposed(surface)
+    spans = _span_slices(S)
+    if spans is None:
+        return None
+    pieces, first = [], 0
+    while first < len(spans):
+        best = None
+        for last in range(first, len(spans)):
+            rec, _, _ = _recognize_direction(_sub_surface(S, first, last, spans), "u", tol)
+            if rec is None:
+                break
+            best = (last, rec)
+        if best is None:
+            return None
+        last, rec = best
+        rec.direction = direction
+        pieces.append(((spans[first][0], spans[last][1]), rec))
+        first = last + 1
+    if len(pieces) < 2 or len({(r.order, r.klass) for _, r in pieces}) != 1:
+        return None
+    head = pieces[0][1]
+    dev, _ = congruence_deviation(surface, direction)
+    return Recognition(head.motion, head.profile, direction,
+                       max(r.deviation for _, r in pieces), dev, pieces)
+
+
 def recognize(surface, tol=1e-9):
     """Recognise a Bewegfläche (seed 000 §5, the converse of Folgerung 8).
 
@@ -322,6 +382,10 @@ def recognize(surface, tol=1e-9):
         result, dev, why = _recognize_direction(surface, direction, tol)
         if result is not None:
             return result
+        if "congruent (deviation" in why:     # congruent, but not one motion in u: pieces?
+            result = _recognize_pieces(surface, direction, tol)
+            if result is not None:
+                return result
         reasons.append(why)
         if "Folgerung 8" not in why:          # a straight family measures nothing
             devs.append(dev)

@@ -183,6 +183,30 @@ def test_across_knots():
     check_against_original(rec, M, (-3, 3))
 
 
+@pytest.mark.parametrize("name", ["darboux", "twin_crank", "spherical", "generic(4,1)",
+                                  "generic(6,3)"])
+def test_whole_motion_sweeps_in_pieces(name):
+    """sweep(full=True): t = u on [-1, 1], t = 1/(2 - u) on [1, 3] - two pieces of one
+    motion; the second is B(1/(2 - u)) B(1)^-1 (its profile is the iso-curve u = 1)."""
+    M = next(m for n, m, r in FAMILIES if n == name)
+    S = rm.sweep(M, PROFILES["circle"], full=True)
+    rec = rm.recognize(S)
+    assert (rec.order, rec.klass) == (M.order, M.klass)
+    assert [r for r, _ in rec.pieces] == [(-1.0, 1.0), (1.0, 3.0)]
+    check_against_original(rec.pieces[0][1], M, (-1, 1))
+    second = rec.pieces[1][1]
+    assert (second.order, second.klass) == (M.order, M.klass)
+    R1, c1 = pose(M, 1.0)
+    for u in (1.0, 1.5, 1.9, 2.0, 2.5, 3.0):
+        t = 1 / (2 - u) if u != 2 else math.inf
+        if math.isinf(t):
+            continue
+        R, c = pose(M, t)
+        Rr, cr = second.motion.pose(u)
+        assert np.abs(Rr - R @ R1.T).max() < 1e-8
+        assert np.abs(cr - (c - R @ R1.T @ c1)).max() < 1e-8 * (1 + np.abs(c).max())
+
+
 @pytest.mark.parametrize("name", ["darboux", "cubic_darboux", "twin_crank", "roeschel_quartic",
                                   "generic(5,1)", "generic(6,3)"])
 def test_after_moebius_reparametrization(name):

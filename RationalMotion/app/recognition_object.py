@@ -10,7 +10,10 @@ face's B-spline surface and, when the face is a Bewegfläche, creates
   B-spline edge: the face's first iso-curve in that direction) and, in its
   Recognition group, ``Direction``, ``Deviation`` and ``Source``,
 - a MotionSurface of that profile under that motion, which reproduces the
-  face (``Deviation`` says how well) and is edited through the motion.
+  face (``Deviation`` says how well) and is edited through the motion.  A face
+  joined from spans that parametrize one motion differently (e.g. a
+  whole-motion sweep) is reproduced on its first piece (``Pieces`` says how
+  many there are).
 
 The creation is one undo step.  A face that is no Bewegfläche raises
 ValueError stating the measured deviation, and nothing is created.
@@ -82,6 +85,10 @@ def make_recognition(doc, source, tol=1e-9, name="Recognised"):
         raise ValueError(f"make_recognition: {label} is {e}") from None
     (u0, u1), (v0, v1) = surface.domain
     t_range = (u0, u1) if result.direction == "u" else (v0, v1)
+    if len(result.pieces) > 1:
+        # spans with different parametrizations of one motion (e.g. a whole-motion sweep):
+        # the objects hold the first piece, whose motion parameter is the face's
+        t_range = result.pieces[0][0]
     with transaction(doc, "Recognise Bewegfläche"):
         # the profile first: that change makes the transaction pending, so make_motion and
         # make_sweep join it (one undo step) instead of opening their own
@@ -92,12 +99,15 @@ def make_recognition(doc, source, tol=1e-9, name="Recognised"):
                  "parameter t (u or v)"),
                 ("Deviation", "App::PropertyFloat", "largest distance between the face and "
                  "the recognised motion's surface, relative to the face's size"),
-                ("Source", "App::PropertyString", "the recognised face")):
+                ("Source", "App::PropertyString", "the recognised face"),
+                ("Pieces", "App::PropertyInteger", "number of parameter pieces of the face "
+                 "(one motion, differently parametrized); the objects hold the first")):
             profile_obj.addProperty(kind, prop, "Recognition", doc_text)
             profile_obj.setEditorMode(prop, 1)
         profile_obj.Direction = result.direction
         profile_obj.Deviation = float(result.deviation)
         profile_obj.Source = label
+        profile_obj.Pieces = len(result.pieces)
         motion_obj = make_motion(doc, result.motion, name=f"{name}Motion", t_range=t_range)
         surface_obj = make_sweep(doc, motion_obj, profile_obj, t_range=t_range, mode="faces",
                                  name=f"{name}Surface")
@@ -105,5 +115,7 @@ def make_recognition(doc, source, tol=1e-9, name="Recognised"):
     FreeCAD.Console.PrintMessage(
         f"RationalMotion: {label} is a Bewegfläche: order {result.order}, class "
         f"{result.klass}, motion along {result.direction}, deviation "
-        f"{result.deviation:.2e}\n")
+        f"{result.deviation:.2e}"
+        + (f"; the objects hold the first of its {len(result.pieces)} parameter pieces, "
+           f"t in [{t_range[0]:g}, {t_range[1]:g}]" if len(result.pieces) > 1 else "") + "\n")
     return motion_obj, profile_obj, surface_obj
