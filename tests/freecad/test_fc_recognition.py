@@ -165,6 +165,34 @@ class RecognitionCase(unittest.TestCase):
         rec2 = rm.recognize(part.surface_from_face(back2.Faces[0]))
         self.assertEqual((rec2.order, rec2.klass), (3, 1))
 
+    def test_whole_motion_solid_after_step(self):
+        """A MotionSurface over the whole motion (a closed solid; OCC's STEP reader makes it
+        periodic): two parameter pieces of one motion, of the original order and class."""
+        circ = self.doc.addObject("Sketcher::SketchObject", "Circle")
+        circ.addGeometry(Part.Circle(V(3, 0, 0), V(0, 0, 1), 1))
+        self.doc.recompute()
+        for family in ("darboux", "twin_crank"):
+            with self.subTest(family=family):
+                mobj = app.make_motion(self.doc, family)
+                M = app.motion_object.core_motion(mobj)
+                solid = app.make_sweep(self.doc, mobj, circ, whole=True, mode="solid")
+                self.assertEqual(solid.Status, "OK", solid.Status)
+                back = self.step_round_trip(solid.Shape, f"{family}_solid.step")
+                self.assertEqual(len(back.Faces), 1)
+                rec = rm.recognize(part.surface_from_face(back.Faces[0]))
+                self.assertEqual((rec.order, rec.klass), (M.order, M.klass))
+                self.assertEqual(len(rec.pieces), 2)
+                motion, profile, surface = app.make_recognition(self.doc, back.Faces[0])
+                self.assertEqual((motion.Order, motion.Class), (M.order, M.klass))
+                self.assertEqual(profile.Pieces, 2)
+                self.assertEqual(surface.Status, "OK", surface.Status)
+                f0 = back.Faces[0]
+                u0, u1, v0, v1 = f0.ParameterRange
+                for u in np.linspace(motion.TStart, motion.TEnd, 4):
+                    for v in np.linspace(v0, v1, 4):
+                        p = f0.valueAt(float(u), float(v))
+                        self.assertLess(surface.Shape.distToShape(Part.Vertex(p))[0], 1e-7)
+
     # -- refusals -------------------------------------------------------------------------------
     def test_lofts_are_refused(self):
         c1 = Part.Wire(Part.Circle(V(0, 0, 0), V(0, 0, 1), 1).toShape())
