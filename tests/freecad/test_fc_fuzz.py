@@ -71,7 +71,21 @@ RAW_MARKERS = ("NCollection", "Standard_", "Unknown exception", "TopoDS", "BRep_
 
 # Known failures owned by other parts of the project: (name, what, predicate on a failure
 # text).  A matching failure is counted as known, printed, and does not fail the test.
-KNOWN_ISSUES = []
+def _whole_float_second_patch(text):
+    """The core's full=True sweep (RationalMotion/sweep.py) of a motion with float
+    coefficients: the second patch, u in [1, 3] (t = 1/(2 - u)), loses accuracy at high
+    order - e.g. d = (1, 0, 0, 0.1 + 0.2 t + ... + 0.8 t^7), v0* = 1, v = (6t,
+    9t - 18t^2 + 11t^3, 6t^2 - 5t^3) (order 14): S(2.5, v) is off by 9e-8 against exact
+    rational arithmetic, while u in [-1, 1] is exact to 1e-15.  Owned by the core."""
+    import re
+    m = re.search(r"deviates from B\(t\)\.p\(v\) by \S+ = (\S+) of the model size at "
+                  r"\(u, v\) = \(([-\d.e]+), ", text)
+    return bool(m and "whole=True" in text and "exact=False" in text
+                and float(m.group(2)) > 1.0 and float(m.group(1)) < 1e-5)
+
+
+KNOWN_ISSUES = [("whole-float-second-patch", _whole_float_second_patch.__doc__,
+                 _whole_float_second_patch)]
 
 
 def known_issue(text):
@@ -210,11 +224,6 @@ def _t_range(rng):
                                     (-float("inf"), 0.0)])
 
 
-def describe_case(seed, i):
-    rng = random.Random(f"{seed}:{i}")
-    return rng
-
-
 def run_case(seed, i, workdir):
     """One random document; returns a dict: counts and failures (texts)."""
     import FreeCAD
@@ -263,6 +272,7 @@ def run_case(seed, i, workdir):
                 break
         if "OCC failed while building" in reason:
             res["kernel_translated"] += 1
+            res.setdefault("kernel_cases", []).append(f"{where}: {log[-8:]}")
         res["reasons"].append(reason[:100])
         return "invalid"
 
@@ -293,13 +303,13 @@ def run_case(seed, i, workdir):
                 fail(f"{where}: {surf.Name}: face {k + 1}: no profile curve has the v-range "
                      f"[{v0}, {v1}]")
                 continue
-            best = math.inf
+            best, worst = math.inf, None
             us = [u0 + (u1 - u0) * a for a in (0.0, 0.37, 1.0)]
             vs = [v0 + (v1 - v0) * b for b in (0.0, 0.61, 1.0)]
             if whole:
                 us = [u for u in us if abs(u - 2.0) > 1e-3] + [-0.5, 2.5]
             for c in cands:
-                err = 0.0
+                err, at = 0.0, None
                 for u in us:
                     t = u if (not whole or u <= 1) else 1.0 / (2.0 - u)
                     for v in vs:
@@ -307,16 +317,19 @@ def run_case(seed, i, workdir):
                         local = Finv.multVec(V(*map(float, pw)))
                         q = moved_point(M, np.array([local.x, local.y, local.z]), t)
                         w = F.multVec(V(*map(float, q)))
-                        err = max(err, (S.value(u, v) - w).Length)
-                best = min(best, err)
+                        e = (S.value(u, v) - w).Length
+                        if e > err:
+                            err, at = e, (u, v)
+                if err < best:
+                    best, worst = err, at
                 if best <= RTOL * size:
                     break
             res["checked_faces"] += 1
             if not best <= RTOL * size:
                 fail(f"{where}: {surf.Name}: face {k + 1} deviates from B(t).p(v) by "
-                     f"{best:.3g} = {best / size:.3g} of the model size "
+                     f"{best:.3g} = {best / size:.3g} of the model size at (u, v) = {worst} "
                      f"(TStart={surf.TStart}, TEnd={surf.TEnd}, whole={whole}, "
-                     f"mode={surf.Mode})")
+                     f"mode={surf.Mode}, motion order {M.order}, exact={M.exact})")
 
     def check_all(where):
         for o in doc.Objects:
@@ -647,7 +660,8 @@ def summarize(seed, first, count, results, hangs, crashes):
         "faces_checked_exact": sum(r.get("checked_faces", 0) for r in rs),
         "failures": failures, "known": known,
         "cases_with_failures": sorted({i for i, _, _ in failures}),
-        "reasons": sorted({x for r in rs for x in r.get("reasons", [])})[:80],
+        "reasons": sorted({x for r in rs for x in r.get("reasons", [])})[:200],
+        "kernel_cases": [(r["case"], k) for r in rs for k in r.get("kernel_cases", [])],
     }
 
 

@@ -272,6 +272,18 @@ class FilesOutliveTheWorkbench(unittest.TestCase):
         self.assertSameDump(c["opened"], self.dump, "opened without the workbench")
         self.assertSameDump(c["recomputed"], self.dump, "recomputed without the workbench")
 
+    def test_the_copy_lost_its_proxies(self):
+        """FreeCAD without the workbench writes the proxies as null (no module, no
+        class): the reopen below really exercises RationalMotion/app/restore.py."""
+        import zipfile
+        self.child_result()
+        with zipfile.ZipFile(self.copy) as z:
+            xml = z.read("Document.xml").decode("utf-8", "replace")
+        with zipfile.ZipFile(self.path) as z:
+            original = z.read("Document.xml").decode("utf-8", "replace")
+        self.assertIn('module="RationalMotion.app.', original)
+        self.assertNotIn('module="RationalMotion.app.', xml)
+
     def test_reopen_with_the_workbench_restores_everything(self):
         self.child_result()
         for path in (self.path, self.copy):

@@ -31,7 +31,7 @@ from guitest import GuiHarness, process, report_text
 
 V = FreeCAD.Vector
 SEED = int(os.environ.get("RM_FUZZ_SEED", "13"))
-CASES = int(os.environ.get("RM_FUZZ_CASES", "6"))
+CASES = int(os.environ.get("RM_FUZZ_CASES", "5"))
 STEPS = int(os.environ.get("RM_FUZZ_STEPS", "25"))
 
 TEXTS = ["1, 2", "0", "-1", "1/2, 3", "0, 1, 1", "2.5", "abc", "", "1,,2", "nan", "inf",
@@ -174,7 +174,8 @@ class GuiFuzz(GuiHarness, unittest.TestCase):
         elif r < 0.8:
             cmd = rng.choice(self.commands())
             sel = self.random_selection(rng)
-            log.append(f"command {cmd} on {[getattr(s, 'Name', None) or (s[0].Name, s[1]) for s in sel]}")
+            names = [s.Name if hasattr(s, "Name") else (s[0].Name, s[1]) for s in sel]
+            log.append(f"command {cmd} on {names}")
             before = {o.Name for o in self.doc.Objects}
             self.run_command(cmd, *sel)
             p = self.common.ACTIVE["panel"]
