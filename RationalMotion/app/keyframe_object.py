@@ -31,7 +31,6 @@ import numpy as np
 import FreeCAD
 
 import RationalMotion as rm
-from RationalMotion import design
 from .common import (ProxyBase, add_property, set_status, placement_to_rt, preferences,
                      STATUS_OK)
 
@@ -103,6 +102,7 @@ def _design(poses, kind, continuity, degree, klass, closed, parametrization, par
     else:
         raise ValueError(f"Parametrization '{parametrization}' unknown; choose one of "
                          f"{', '.join(PARAMETRIZATIONS)}")
+    from RationalMotion import design
     if kind == "spline":
         return design.spline(mats, params=ps, degree=degree or None,
                                 continuity=int(continuity), closed=bool(closed))
