@@ -159,3 +159,10 @@ def test_planar_part_is_elliptic(name, M):
 def test_darboux_decomposition_refuses_other_classes():
     with pytest.raises(ValueError, match="order 2 and class 1"):
         darboux_decomposition(rm.motions.twin_crank())
+
+
+def test_docstring_examples():
+    import doctest
+    from RationalMotion import decomposition
+    res = doctest.testmod(decomposition, extraglobs={"np": np})
+    assert res.attempted > 0 and res.failed == 0

@@ -358,3 +358,10 @@ def test_bad_input():
     for tol in (0, -1, float("nan"), "x"):
         with pytest.raises(ValueError, match="tol"):
             rm.recognize(S, tol=tol)
+
+
+def test_docstring_examples():
+    import doctest
+    from RationalMotion import recognition
+    res = doctest.testmod(recognition, extraglobs={"np": np})
+    assert res.attempted > 0 and res.failed == 0
