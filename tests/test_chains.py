@@ -487,8 +487,17 @@ def test_irrational_rate_chain_still_evaluates():
 
 
 def test_doctests():
-    res = doctest.testmod(chains, optionflags=doctest.NORMALIZE_WHITESPACE)
-    assert res.failed == 0 and res.attempted > 40
+    """The examples of the package and of every module in it (the package's names in scope)."""
+    import importlib
+    import pkgutil
+    names = {k: getattr(chains, k) for k in chains.__all__}
+    failed = attempted = 0
+    for mod in [chains] + [importlib.import_module(f"{chains.__name__}.{m.name}")
+                          for m in pkgutil.iter_modules(chains.__path__)]:
+        g = dict(names, np=np, math=math, Fraction=Fraction)
+        res = doctest.testmod(mod, optionflags=doctest.NORMALIZE_WHITESPACE, extraglobs=g)
+        failed, attempted = failed + res.failed, attempted + res.attempted
+    assert failed == 0 and attempted > 40
 
 
 _RATES = [-3, -2, -1, Fraction(1, 2), Fraction(-1, 2), Fraction(3, 2), Fraction(5, 2), 3, 4,
@@ -508,3 +517,166 @@ def test_similar_evolutoids_property(links, offset, c_param):
         - res.S.real * support_ref(links, offset, psi - res.angle.real)
     scale = np.abs(support_ref(links, offset, psi)).max()
     assert translation_residual(diff, psi) < 1e-8 * scale * max(1, abs(res.S))
+
+
+# ---------------------------------------------------------------------------
+# chains with straight-line and spiral polodes (seed 001 eq. 1 and its table)
+from RationalMotion.chains import Polodes                              # noqa: E402
+
+
+def cycloid_closed_form(a, phi):
+    """The common cycloid x = a(t - sin t) - a pi, y = a(1 - cos t) at tangent angle phi.
+
+    Its tangent (1 - cos t, sin t) has the angle pi/2 - t/2, so t = pi - 2 phi.
+    """
+    t = math.pi - 2 * np.asarray(phi, float)
+    return np.stack([a * (t - np.sin(t)) - a * math.pi, a * (1 - np.cos(t))], -1)
+
+
+def line_family_envelope(point, phi, h=1e-3):
+    """Envelope of the lines through point(phi) with direction e^{i phi}: T(phi-h) ^ T(phi+h),
+    Richardson-extrapolated (error O(h^4)); point returns complex numbers."""
+    def meet(hh):
+        z1, z2 = point(phi - hh), point(phi + hh)
+        u1, u2 = np.exp(1j * (phi - hh)), np.exp(1j * (phi + hh))
+        # z1 + s u1 = z2 + t u2: s = Im((z2 - z1) conj(u2)) / Im(u1 conj(u2))
+        s = ((z2 - z1) * np.conj(u2)).imag / (u1 * np.conj(u2)).imag
+        return z1 + s * u1
+    z = (4 * meet(h / 2) - meet(h)) / 3
+    return np.stack([z.real, z.imag], -1)
+
+
+@pytest.mark.parametrize("a", [1.0, 0.7])
+def test_common_cycloid_chain_and_its_evolute(a):
+    """A circle of radius 2a rolling on a line carries a diameter T: K0 is the common cycloid
+    of rolling radius a; its evolute is the congruent cycloid moved by half a period (pi a)
+    along the base line and by 2a across it (closed forms, 1e-10)."""
+    cyc = Chain.from_polodes([Polodes("line", ("circle", 2 * a))])
+    phi = np.linspace(-1.55, 1.55, 41)
+    assert np.abs(cyc.envelope(phi) - cycloid_closed_form(a, phi)).max() < 1e-10 * a
+    # the rolling itself: the centre 2a (i - phi) (contact point -2a phi), T through it
+    centre = lambda p: 2 * a * (1j - p)                                   # noqa: E731
+    assert np.abs(cyc.envelope(phi) - line_family_envelope(centre, phi)).max() < 1e-9
+    ev = cyc.evolutoid(math.pi / 2)
+    assert ev.is_real
+    psi = np.linspace(-1.55, 1.55, 41)
+    moved = cycloid_closed_form(a, psi) + np.array([math.pi * a, -2 * a])
+    assert np.abs(ev.envelope(psi) - moved).max() < 1e-10 * a
+    assert not np.allclose(ev.envelope(psi), cycloid_closed_form(a, psi), atol=1e-3)
+    # no rational curve: said, not faked
+    with pytest.raises(ValueError, match="no rational curve"):
+        cyc.envelope_curve()
+    assert cyc.period is None and cyc.rates_exact is None
+
+
+@pytest.mark.parametrize("c", [1.0, -2.0, 0.5])
+def test_common_cycloid_roots_and_congruent_evolutoids(c):
+    """Table row 'line / circle': zeta = i|c|, simple.  Then (8) gives beta = c, S = 1 and no
+    turn: every evolutoid K_beta of a cycloid is a translate of it (checked on the curves)."""
+    cyc = Chain.from_polodes([Polodes("line", ("circle", 2.0))])
+    assert cyc.characteristic_roots(c) == [(1j * abs(c), 1)]
+    res = similar_evolutoids(cyc, c)
+    assert res.n == 1 and abs(cmath.exp(2j * res.betas[0]) - cmath.exp(2j * c)) < 1e-12
+    assert abs(res.S * cmath.exp(1j * res.angle) - 1) < 1e-12          # S e^{ia} = 1
+    K = iterated_evolutoid(cyc, list(res.betas))
+    phi = np.linspace(-1.5, 1.5, 31)
+    d = K.envelope(phi + res.angle.real) - cycloid_closed_form(1.0, phi)
+    assert np.abs(d - d.mean(axis=0)).max() < 1e-10          # a pure translation
+    with pytest.raises(ValueError, match="no finite angle"):
+        point_evolutoids(cyc)                                 # q = 0: log(q/(2-q)) = -inf
+
+
+def _rolling_spirals(A, lam, lp, phi):
+    """Centre of the moving spiral when the spiral (lam') rolls on the fixed one (lam).
+
+    F(al) = A e^{(lam+i) al}/(lam+i), M(al') = B e^{(lam'+i) al'}/(lam'+i), B = A lam'/lam:
+    equal arc lengths from the centres (A/lam) e^{lam al} = (B/lam') e^{lam' al'}, i.e.
+    lam al = lam' al'; tangents agree after the turn theta = al - al' = phi.
+    """
+    al = phi * lp / (lp - lam)
+    alp = lam * al / lp
+    B = A * lp / lam
+    F = A * np.exp((lam + 1j) * al) / (lam + 1j)
+    M = B * np.exp((lp + 1j) * alp) / (lp + 1j)
+    assert np.allclose(al - alp, phi)
+    return F - np.exp(1j * (al - alp)) * M
+
+
+def test_spiral_links_roll_as_their_polodes():
+    """One link of each spiral kind against the rolling written out here (lines T through the
+    moving centre, envelope by intersecting neighbouring lines), and the table's roots."""
+    phi = np.linspace(-1.2, 1.2, 25)
+    lam, lp, A = 0.3, 0.8, 1.0
+    centre = lambda p: _rolling_spirals(A, lam, lp, p)                   # noqa: E731
+    z0 = complex(centre(np.array([0.0]))[0])
+    ch = Chain.from_polodes([Polodes(("spiral", lam), ("spiral", lp), abs(z0), cmath.phase(z0))])
+    assert np.abs(ch.envelope(phi) - line_family_envelope(centre, phi)).max() < 1e-8
+    assert np.abs(ch.end_point(phi) - np.stack([centre(phi).real, centre(phi).imag], -1)
+                  ).max() < 1e-12
+    for c in (1.0, -1.5):                                                # eq. (4)
+        want = complex(c * lam * lp / (lp - lam), abs(c * lam / (lp - lam)))
+        (z, m), = ch.characteristic_roots(c)
+        assert m == 1 and abs(z - want) < 1e-12
+    # a spiral lam' rolling on a line: s = (B/lam') e^{lam' al'}, theta = -al' = phi
+    B = 0.6
+    on_line = lambda p: B / lp * np.exp(-lp * p) - B * np.exp(-lp * p) / (lp + 1j)  # noqa: E731
+    z0 = complex(on_line(0.0))
+    ch = Chain.from_polodes([Polodes("line", ("spiral", lp), abs(z0), cmath.phase(z0))])
+    assert np.abs(ch.envelope(phi) - line_family_envelope(on_line, phi)).max() < 1e-8
+    assert ch.characteristic_roots(2.0) == [(complex(-2.0 * lp, 2.0), 1)]      # -c lam' + i|c|
+    # a line rolling on a spiral lam: theta = al, the line's origin at arc length 0
+    on_spiral = lambda p: A * np.exp((lam + 1j) * p) * (1 / (lam + 1j) - 1 / lam)  # noqa: E731
+    z0 = complex(on_spiral(0.0))
+    ch = Chain.from_polodes([Polodes(("spiral", lam), "line", abs(z0), cmath.phase(z0))])
+    assert np.abs(ch.envelope(phi) - line_family_envelope(on_spiral, phi)).max() < 1e-8
+    (z, m), = ch.characteristic_roots(2.0)
+    assert m == 1 and abs(z - 2.0 * lam) < 1e-12                          # c lam, real
+    # the involute of a circle: rho = R phi needs the root 0 twice
+    inv = Chain.from_polodes([Polodes(("circle", 1.5), "line")])
+    assert inv.characteristic_roots() == [(0j, 2)]
+    assert np.abs(inv.radius_of_curvature(phi) + 1.5 * phi).max() < 1e-12
+
+
+def test_spiral_chain_similar_evolutoids_on_the_curves():
+    """Mixed chain (spirals, cycloid, involute, circles): the solver's angles give an iterated
+    evolutoid that a least-squares similarity fit maps onto K0 (points, not the algebra)."""
+    ch = Chain.from_polodes([Polodes(("spiral", 0.3), ("spiral", -0.5), 1.0, 0.2),
+                             Polodes("line", ("circle", 0.4), None, 0.5),
+                             Polodes(("circle", 2), ("circle", 1))], offset=0.1)
+    for c in (1.0, 0.6):
+        res = similar_evolutoids(ch, c)
+        assert res.mismatch(ch) < 1e-10
+        K = iterated_evolutoid(ch, list(res.betas))
+        assert K.is_real
+        phi = np.linspace(-1, 1, 21)
+        a, b = K.envelope(phi + res.angle.real), ch.envelope(phi)
+        za, zb = a[:, 0] + 1j * a[:, 1], b[:, 0] + 1j * b[:, 1]
+        M = np.stack([zb, np.ones_like(zb)], -1)
+        sol = np.linalg.lstsq(M, za, rcond=None)[0]
+        assert np.abs(M @ sol - za).max() < 1e-9 * np.abs(za).max()
+        assert abs(sol[0] - res.S * cmath.exp(1j * res.angle)) < 1e-9 * abs(res.S)
+
+
+@pytest.mark.parametrize("links, words", [
+    ([Polodes("line", "line")], "cannot roll"),
+    ([Polodes(("circle", 1), ("spiral", 0.2), 1.0)], "no link of the"),
+    ([Polodes(("spiral", 0.2), ("spiral", 0.5))], "needs its length"),
+    ([Polodes(("spiral", 0.2), ("spiral", 0.2), 1.0)], "rigid link"),
+    ([Polodes(("circle", 1), ("circle", 1))], "rigid link"),
+    ([Polodes("line", ("circle", 1), 2.0)], "leave it None"),
+    ([Polodes(("spiral", 0), "line", 1.0)], "it is a circle"),
+    ([Polodes("plane", "line")], "give 'line'"),
+    ([], "links is empty"),
+])
+def test_polode_links_refused_with_reasons(links, words):
+    with pytest.raises(ValueError, match=words):
+        Chain.from_polodes(links)
+
+
+def test_circle_polodes_are_the_exact_circle_chain():
+    """Two circles give the rational chain of from_rolling_circles (exact rate r/(r - R))."""
+    a = Chain.from_polodes([Polodes(("circle", 2), ("circle", 1), None, 0.3)])
+    b = Chain.from_rolling_circles([(1, Fraction(1, 2), 0.3)])
+    assert a.rates_exact == b.rates_exact == (Fraction(-1),) and a.degree == 6
+    phi = np.linspace(0, 6, 13)
+    assert np.abs(a.envelope(phi) - b.envelope(phi)).max() < 1e-14

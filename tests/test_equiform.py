@@ -8,6 +8,7 @@ three points, target points as intersections of path tangents.
 """
 import doctest
 import itertools
+import cmath
 import math
 from fractions import Fraction
 from math import comb
@@ -20,7 +21,7 @@ from hypothesis import strategies as st
 import RationalMotion.equiform as eq
 from helpers import circumcircle, line_intersection
 from RationalMotion.equiform import (Circle, EquiformMotion, Line, PolePlan, SpecialPoint,
-                                     TargetLine, check_plan, is_finite_point)
+                                     SpiralMotion, TargetLine, check_plan, is_finite_point)
 
 P = np.polynomial.polynomial
 
@@ -93,8 +94,17 @@ def ref_relative_pole(ca, pa, cb, pb):
 
 # ---------------------------------------------------------------------------
 def test_doctests():
-    res = doctest.testmod(eq, optionflags=doctest.ELLIPSIS)
-    assert res.failed == 0 and res.attempted > 30
+    """The examples of the package and of every module in it (the package's names in scope)."""
+    import importlib
+    import pkgutil
+    names = {k: getattr(eq, k) for k in eq.__all__}
+    failed = attempted = 0
+    for mod in [eq] + [importlib.import_module(f"{eq.__name__}.{m.name}")
+                          for m in pkgutil.iter_modules(eq.__path__)]:
+        g = dict(names, np=np, math=math, Fraction=Fraction)
+        res = doctest.testmod(mod, optionflags=doctest.ELLIPSIS, extraglobs=g)
+        failed, attempted = failed + res.failed, attempted + res.attempted
+    assert failed == 0 and attempted > 30
 
 
 def test_every_public_function_has_a_docstring_with_example():
@@ -713,3 +723,93 @@ def test_bad_plan_input():
         plan.relative_pole(0, 3)
     with pytest.raises(ValueError, match="distinct"):
         plan.apollonius_circle(1, 2, observer=2)
+
+
+# ---------------------------------------------------------------------------
+# seed 002 extras: q_ab, the substitute spiral motion (2.4) and its spirals
+def _random_states(rng, n):
+    cs = rng.normal(size=n) + 1j * rng.normal(size=n)
+    ps = 3 * (rng.normal(size=n) + 1j * rng.normal(size=n))
+    return list(cs), list(ps)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_q_points_have_opposite_velocities(seed):
+    """At q_ab the two velocities (3.1) are opposite (1e-12); q lies on Q_0ab and on R_ab,
+    the second intersection besides p_ab (§3).  Also for observers other than the fixed
+    frame (relative velocities, 4.2)."""
+    rng = np.random.default_rng(seed)
+    plan = PolePlan.from_states(*_random_states(rng, 3))
+    for (a, b), q in plan.q_points.items():
+        va, vb = plan.relative_velocity(q, a), plan.relative_velocity(q, b)
+        assert abs(va + vb) <= 1e-12 * max(abs(va), abs(vb))
+        assert abs(va) > 1e-6                                   # not the pole itself
+        assert plan.three_pole_circles[(0, a, b)].distance(q) < 1e-12 * plan.scale
+        assert plan.apollonius_circle(a, b).distance(q) < 1e-12 * plan.scale
+        assert abs(q - plan.relative_pole(a, b)) > 1e-6 * plan.scale
+    for o, a, b in [(1, 2, 3), (2, 1, 3), (3, 1, 2)]:
+        q = plan.q_point(a, b, observer=o)
+        va, vb = plan.relative_velocity(q, a, o), plan.relative_velocity(q, b, o)
+        assert abs(va + vb) <= 1e-12 * max(abs(va), abs(vb))
+
+
+def test_q_point_at_infinity_when_constants_cancel():
+    plan = PolePlan.from_states([1 + 1j, -1 - 1j], [0, 1])
+    q = plan.q_points[(1, 2)]
+    assert not is_finite_point(q) and q.kind == "infinite"
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_substitute_spiral_motion_and_its_spirals(seed):
+    """(2.4): the spiral motion has the instant's velocity field everywhere; each spiral L
+    passes through the point, touches its path K there (velocity by differences of the
+    motion itself), is logarithmic about the pole (|z - p| = |z0 - p| e^{rho cos sigma s},
+    tangent under the constant angle sigma to the polar ray) and agrees with K to second
+    order in s."""
+    rng = np.random.default_rng(100 + seed)
+    a = [complex(*rng.normal(size=2)) for _ in range(3)]
+    b = [complex(*rng.normal(size=2)) for _ in range(3)]
+    m = EquiformMotion(a, b)
+    t0 = 0.3
+    S = m.substitute_spiral_motion(t0)
+    c, p = m.spiral_constant(t0), m.pole(t0)
+    assert S.c == c and S.p == p
+    for zp in (0.7 - 0.2j, 1.5j, -2.0):
+        z0 = m.position(zp, t0)
+        h = 1e-4
+        v_path = (m.position(zp, t0 + h) - m.position(zp, t0 - h)) / (2 * h)   # O(h^2)
+        assert abs(S.velocity(z0) - v_path) < 1e-6 * abs(v_path)
+        L = m.osculating_spiral(zp, t0, (-h, h), 3)
+        assert abs(L[1] - z0) < 1e-12 * max(1, abs(z0))
+        assert abs((L[2] - L[0]) / (2 * h) - v_path) < 1e-6 * abs(v_path)
+        s = np.linspace(-0.5, 0.5, 11)
+        Z = S.position(z0, s)
+        r = np.abs(Z - p)
+        assert np.abs(r - abs(z0 - p) * np.exp(abs(c) * math.cos(cmath.phase(c)) * s)).max() \
+            < 1e-12 * abs(z0 - p) * 2
+        dh = 1e-5                                        # tangent by differences of L
+        tang = (S.position(z0, s + dh) - S.position(z0, s - dh)) / (2 * dh)
+        angle = np.angle(tang / (Z - p))
+        assert np.abs(angle - cmath.phase(c)).max() < 1e-8
+        # second-order contact with the path: error(s)/s^2 stays bounded as s -> 0
+        errs = [abs(S.position(z0, ds) - m.position(zp, t0 + ds)) for ds in (1e-2, 5e-3)]
+        assert 3.0 < errs[0] / errs[1] < 5.0                              # ~ 4: O(s^2)
+    plan = PolePlan([m], t0)
+    assert plan.substitute_spiral_motion(1).p == p
+    with pytest.raises(ValueError, match="fixed frame"):
+        plan.substitute_spiral_motion(0)
+    with pytest.raises(ValueError, match="c = 0"):
+        SpiralMotion(0, 1)
+
+
+def test_line_directions_are_canonical():
+    """Issue 12: a line's direction has its first nonzero component positive, whatever sign
+    the arithmetic produced (the Apollonius bisector printed (-1+0j) on one platform)."""
+    for d in (1, -1, 1j, -1j, 2 - 3j, -2 + 3j, -1e-17 + 1j, 1e-17 - 1j, -0.0 - 1j):
+        u = Line(0, d).direction
+        assert abs(abs(u) - 1) < 1e-15
+        assert u.real > 0 or (u.real == 0 and u.imag > 0)
+        assert abs((u * np.conj(d)).imag) <= 1e-12 * abs(d)             # same line
+        assert Line(0, d) == Line(0, -d)
+    R = PolePlan.from_states([1j, 1], [1j, 0]).apollonius_circles[(1, 2)]
+    assert R.direction == 1 and repr(R.direction) == "(1+0j)"

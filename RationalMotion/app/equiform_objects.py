@@ -438,6 +438,10 @@ def _describe_point(label, z):
     return f"{label}: {z.kind}{where} ({z.reason})"
 
 
+#: Points of a drawn spiral (2.4); the B-spline through them is an approximation.
+SPIRAL_SAMPLES = 97
+
+
 class PlanDrawing:
     """Everything a PolePlan object shows, computed before anything is assigned.
 
@@ -447,7 +451,8 @@ class PlanDrawing:
     """
 
     def __init__(self, plan, labels, show_circles=True, show_apollonius=False,
-                 show_target_lines=True, extent=0.0):
+                 show_target_lines=True, extent=0.0, show_q_points=False, show_spirals=False,
+                 spiral_point=None, spiral_turn=180.0):
         import Part
         self.plan = plan
         m, R = plan_frame(plan, extent)
@@ -492,6 +497,33 @@ class PlanDrawing:
             point("V" + _key_text(key), v)
         for key, line in plan.target_lines.items():
             curve("L" + _key_text(key), "target", line, show_target_lines)
+        for key, q in plan.q_points.items():
+            text = _describe_point("q" + _key_text(key), q) + " (opposite velocities)"
+            if not show_q_points:
+                lines.append(text + " [hidden]")
+            elif eq.is_finite_point(q) and abs(q - m) <= R * (1 + 1e-12):
+                points.append(("q" + _key_text(key), complex(q)))
+                lines.append(text)
+            else:
+                lines.append(text + ("" if not eq.is_finite_point(q) else outside))
+        if show_spirals:
+            z0 = complex(spiral_point) if spiral_point is not None else m
+            for k in range(1, plan.n):
+                label = f"Sp{k}"
+                motion = plan.substitute_spiral_motion(k)
+                if abs(z0 - motion.p) <= _TINY * R:
+                    lines.append(f"{label}: the spiral point is the pole of system {k}: no spiral")
+                    continue
+                turn = math.radians(float(spiral_turn))
+                zs = motion.spiral(z0, motion.default_range(turn), SPIRAL_SAMPLES)
+                bs = Part.BSplineCurve()
+                bs.interpolate([_vec(z) for z in zs])
+                edges.append((label, bs.toShape()))
+                lines.append(f"{label}: logarithmic spiral of the substitute spiral motion "
+                             f"(2.4) of system {k} through {format_point(z0)}, pole "
+                             f"{format_point(motion.p)}, c = "
+                             f"{format_spiral_constant(motion.c)} (drawn: B-spline "
+                             f"interpolating {SPIRAL_SAMPLES} exact points, approximated)")
         check = eq.check_plan(plan)
         lines.append(f"check: max violation {check.max_violation:.3g} at {check.worst}")
         self.points, self.edges, self.elements = points, edges, lines
@@ -520,6 +552,7 @@ class PolePlanProxy(ProxyBase):
             obj.Extent = float(extent)
 
     def add_properties(self, obj):
+        self._add_extra_properties(obj)
         add_property(obj, "App::PropertyLinkList", "Motions", "Pole plan",
                      f"The moving systems 1..n-1: 1 to {MAX_MOTIONS} EquiformMotion objects "
                      "(system 0 is the fixed frame)")
@@ -564,6 +597,23 @@ class PolePlanProxy(ProxyBase):
                      "OK, or why the pole plan could not be drawn", STATUS_OK,
                      read_only=True, output=True)
 
+    @staticmethod
+    def _add_extra_properties(obj):
+        """Seed 002 extras (q points, spirals of 2.4); old files gain them on load."""
+        add_property(obj, "App::PropertyBool", "ShowQPoints", "Display",
+                     "Draw the points qab, the second intersections of Q0ab and Rab, where "
+                     "the velocities of the two systems are opposite (section 3)", False)
+        add_property(obj, "App::PropertyBool", "ShowSpirals", "Display",
+                     "Draw, for every moving system, the logarithmic spiral of its substitute "
+                     "spiral motion (2.4) through SpiralPoint (it touches the path of the "
+                     "point there); drawn as an interpolating B-spline (approximated)", False)
+        add_property(obj, "App::PropertyVector", "SpiralPoint", "Display",
+                     "Fixed-frame point whose spirals (2.4) are drawn (z = 0 plane)",
+                     FreeCAD.Vector(1, 0, 0))
+        add_property(obj, "App::PropertyFloat", "SpiralTurn", "Display",
+                     "How far each spiral is drawn: this many degrees of turning each way "
+                     "(or a growth by 8 for a nearly pure dilation)", 180.0)
+
     def onChanged(self, obj, prop):
         pass
 
@@ -571,8 +621,11 @@ class PolePlanProxy(ProxyBase):
         """The PlanDrawing of ``obj`` at ``t`` (default: Time); ValueError if impossible."""
         plan = core_plan(obj, t)
         labels = [m.Label for m in obj.Motions]
+        sp = getattr(obj, "SpiralPoint", FreeCAD.Vector(1, 0, 0))
         return PlanDrawing(plan, labels, obj.ShowCircles, obj.ShowApollonius,
-                           obj.ShowTargetLines, obj.Extent)
+                           obj.ShowTargetLines, obj.Extent, getattr(obj, "ShowQPoints", False),
+                           getattr(obj, "ShowSpirals", False), complex(sp.x, sp.y),
+                           getattr(obj, "SpiralTurn", 180.0))
 
     def execute(self, obj):
         try:
@@ -580,6 +633,9 @@ class PolePlanProxy(ProxyBase):
             if obj.Extent < 0:
                 raise ValueError(f"Extent={obj.Extent} is negative; give a radius > 0, or 0 "
                                  "for automatic")
+            turn = float(getattr(obj, "SpiralTurn", 180.0))
+            if not (math.isfinite(turn) and 0 < turn <= 3600):
+                raise ValueError(f"SpiralTurn={turn:g} deg: give 0 < SpiralTurn <= 3600")
             d = self.drawing(obj)
         except Exception as e:          # no exception may escape a recompute
             set_invalid(obj, e, what="drawing")
@@ -629,11 +685,14 @@ def make_equiform_motion(doc=None, a=(1, 1j), b=(0, 1), name="EquiformMotion",
 
 def make_pole_plan(doc=None, motion_objs=(), t=0.0, name="PolePlan", t_range=(0.0, 1.0),
                    show_circles=True, show_apollonius=False, show_target_lines=True,
-                   extent=0.0):
+                   extent=0.0, show_q_points=False, show_spirals=False, spiral_point=None):
     """A PolePlan of the EquiformMotion objects ``motion_objs`` at time ``t``.
 
     ``t_range`` is the animation range, ``extent`` the radius circles and lines
-    are clipped to (0: automatic).  More than MAX_MOTIONS motions give an
+    are clipped to (0: automatic).  ``show_q_points`` draws the points q_ab
+    (opposite velocities), ``show_spirals`` the spirals of the substitute
+    spiral motions (2.4) through ``spiral_point`` (complex or (x, y)).
+    More than MAX_MOTIONS motions give an
     invalid object (Status says why); objects that are not EquiformMotions
     raise ValueError.
     """
@@ -651,6 +710,11 @@ def make_pole_plan(doc=None, motion_objs=(), t=0.0, name="PolePlan", t_range=(0.
         obj = doc.addObject("Part::FeaturePython", name)
         PolePlanProxy(obj, motion_objs, t, (t0, t1), show_circles, show_apollonius,
                       show_target_lines, extent)
+        obj.ShowQPoints, obj.ShowSpirals = bool(show_q_points), bool(show_spirals)
+        if spiral_point is not None:
+            z = complex(spiral_point) if not isinstance(spiral_point, (tuple, list)) else \
+                complex(float(spiral_point[0]), float(spiral_point[1]))
+            obj.SpiralPoint = FreeCAD.Vector(z.real, z.imag, 0.0)
         _attach_view_provider(obj, "PolePlan")
         doc.recompute()
     return obj

@@ -50,7 +50,9 @@ COLOURS = {"P": (0.80, 0.08, 0.08),      # relative poles
            "V": (0.05, 0.05, 0.05),      # four-poles
            "Q": (0.15, 0.35, 0.85),      # three-pole circles
            "R": (0.10, 0.60, 0.25),      # Apollonius circles
-           "L": (0.95, 0.55, 0.05)}      # target lines
+           "L": (0.95, 0.55, 0.05),      # target lines
+           "q": (0.85, 0.10, 0.60),      # q points (opposite velocities)
+           "S": (0.35, 0.35, 0.35)}      # spirals of the substitute motions (Sp1, ...)
 EDGE_PROPS = {"Shape", "EdgeLabels", "Labels", "LabelPoints", "DrawnExtent"}
 
 
@@ -324,6 +326,7 @@ class PolePlanPanel(_TaskPanel):
         f.apolloniusCheck.setChecked(obj.ShowApollonius)
         f.targetLinesCheck.setChecked(obj.ShowTargetLines)
         f.extentSpin.setValue(obj.Extent)
+        self._add_extra_toggles(obj)
         f.speedSpin.setValue(max(0.001, (obj.TEnd - obj.TStart) / 4.0))
         self._loading = False
         self.timer = QtCore.QTimer()
@@ -335,11 +338,30 @@ class PolePlanPanel(_TaskPanel):
         f.timeSpin.valueChanged.connect(self.on_time_spin)
         f.tStartSpin.valueChanged.connect(self.on_range)
         f.tEndSpin.valueChanged.connect(self.on_range)
-        for w in (f.circlesCheck, f.apolloniusCheck, f.targetLinesCheck):
+        for w in (f.circlesCheck, f.apolloniusCheck, f.targetLinesCheck, f.qPointsCheck,
+                  f.spiralsCheck):
             w.toggled.connect(self.on_display)
         f.extentSpin.valueChanged.connect(self.on_display)
         f.playButton.toggled.connect(self.on_play)
         self.update_result()
+
+    def _add_extra_toggles(self, obj):
+        """Check boxes for the seed 002 extras, added below the other display toggles."""
+        f = self.form
+        f.qPointsCheck = QtGui.QCheckBox("q points (opposite velocities)")
+        f.qPointsCheck.setToolTip("Draw the points qab, the second intersections of Q0ab and "
+                                  "Rab, where the two velocities are opposite")
+        f.spiralsCheck = QtGui.QCheckBox("Spirals of the substitute motions (2.4)")
+        f.spiralsCheck.setToolTip("Draw the logarithmic spiral of each system's substitute "
+                                  "spiral motion through the object's SpiralPoint")
+        grid = f.apolloniusCheck.parentWidget().layout()
+        for w in (f.qPointsCheck, f.spiralsCheck):
+            if isinstance(grid, QtGui.QGridLayout):
+                grid.addWidget(w, grid.rowCount(), 0, 1, 2)
+            else:
+                grid.addWidget(w)
+        f.qPointsCheck.setChecked(bool(getattr(obj, "ShowQPoints", False)))
+        f.spiralsCheck.setChecked(bool(getattr(obj, "ShowSpirals", False)))
 
     # -- systems -----------------------------------------------------------------
     def fill_list(self):
@@ -463,6 +485,9 @@ class PolePlanPanel(_TaskPanel):
         o.ShowCircles = f.circlesCheck.isChecked()
         o.ShowApollonius = f.apolloniusCheck.isChecked()
         o.ShowTargetLines = f.targetLinesCheck.isChecked()
+        if "ShowQPoints" in o.PropertiesList:
+            o.ShowQPoints = f.qPointsCheck.isChecked()
+            o.ShowSpirals = f.spiralsCheck.isChecked()
         o.Extent = f.extentSpin.value()
         self.doc.recompute()
         self.update_result()

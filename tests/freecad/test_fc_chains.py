@@ -173,9 +173,25 @@ class ChainObjects(unittest.TestCase):
 
     # -- text ---------------------------------------------------------------------------
     def test_docstring_examples(self):
-        res = doctest.testmod(co, optionflags=doctest.ELLIPSIS)
-        self.assertEqual(res.failed, 0)
-        self.assertGreater(res.attempted, 8)
+        from RationalMotion.app import chain_links, evolutoid_fit
+        attempted = 0
+        for mod in (co, chain_links, evolutoid_fit):
+            res = doctest.testmod(mod, optionflags=doctest.ELLIPSIS)
+            self.assertEqual(res.failed, 0, mod.__name__)
+            attempted += res.attempted
+        self.assertGreater(attempted, 12)
+
+    def test_split_modules_keep_the_old_names(self):
+        """Saved files name RationalMotion.app.chain_objects.<Proxy>; helpers stay importable."""
+        from RationalMotion.app import chain_links, evolutoid_fit
+        for name in ("ChainEnvelopeProxy", "EvolutoidProxy"):
+            self.assertEqual(getattr(co, name).__module__, "RationalMotion.app.chain_objects")
+        for name in co.__all__:
+            self.assertTrue(hasattr(co, name), name)
+        self.assertIs(co.parse_links, chain_links.parse_links)
+        self.assertIs(co.fit_evolutoid, evolutoid_fit.fit_evolutoid)
+        for name in ("Chain", "Polodes", "similarity", "similar_evolutoids", "PlanarCurve"):
+            self.assertTrue(hasattr(ch, name), name)
 
     def test_link_text_round_trip_is_exact(self):
         links = [(1, -1, 0), (Fraction(3, 2), Fraction(1, 3), math.pi / 2),
@@ -209,7 +225,7 @@ class ChainObjects(unittest.TestCase):
         lhs = np.abs(pts[:, 0]) ** (2 / 3) + np.abs(pts[:, 1]) ** (2 / 3)
         self.assertLess(np.abs(lhs - 2 ** (2 / 3)).max(), 1e-9)
         self.assertIn("point evolutoids", "\n".join(obj.SimilarEvolutoids))
-        self.assertIn("0.549306i", "\n".join(obj.SimilarEvolutoids))    # +-(i/2) log 3
+        self.assertIn(f"{0.5 * math.log(3)!r}i", "\n".join(obj.SimilarEvolutoids))  # (i/2)log 3
 
     def test_edge_is_the_limit_of_neighbouring_lines(self):
         cases = [([(1, -1, 0)], 0.0, None, None),
@@ -289,6 +305,52 @@ class ChainObjects(unittest.TestCase):
             self.assertLess((edge.Vertexes[-1].Point - world[-1]).Length, TOL * size)
         self.assertEqual(ev2.Proxy.chain(ev2).links,
                          ch.iterated_evolutoid(ch.Chain(links, 0.2), [b1, b2, b2]).links)
+
+    # -- complex angle sets: similar and point evolutoids ----------------------------------
+    def test_astroid_point_evolutoid_draws_a_point(self):
+        """The pair +-(i/2) log 3 (paper §2, q = 1/2) makes K_{b1,b2} of the astroid a point:
+        by the text of SimilarEvolutoids and by the numbers; the point is the astroid's centre
+        (h = sin(-2 phi) times m(b, -2) m(-b, -2) = 0, no frequency +-1 to translate it)."""
+        env = co.make_chain_envelope(self.doc, [(1, -1, 0)],
+                                     placement=FreeCAD.Placement(V(1, 2, 3), FreeCAD.Rotation()))
+        line = [t for t in env.SimilarEvolutoids if t.startswith("point evolutoids")][0]
+        b = 0.5j * math.log(3)
+        for angles in (line, [b, -b], "0.5493061443340549i, -0.5493061443340549i rad"):
+            ev = co.make_evolutoid(self.doc, env, angles=angles)
+            self.assertOK(ev)
+            self.assertTrue(ev.Exact)
+            self.assertEqual((len(ev.Shape.Vertexes), len(ev.Shape.Edges)), (1, 0), ev.Note)
+            self.assertLess(ev.Shape.Vertexes[0].Point.distanceToPoint(V(1, 2, 3)), 1e-12)
+            self.assertIn("single point", ev.Note)
+
+    def test_similar_evolutoid_angle_set_draws_a_similar_curve(self):
+        """The c = 1 line of SimilarEvolutoids (conjugate pairs) gives a real exact curve whose
+        length is |S| times the envelope's (Part's length, not the chain's)."""
+        env = co.make_chain_envelope(self.doc, [(1, -1, 0), (0.4, 4, 1.0)])
+        self.assertOK(env)
+        line = [t for t in env.SimilarEvolutoids if t.startswith("c = 1")][0]
+        res = ch.similar_evolutoids(co.core_chain(env)[0], 1.0)
+        self.assertTrue(any(abs(b.imag) > 1e-3 for b in res.betas))          # complex angles
+        ev = co.make_evolutoid(self.doc, env, angles=line)
+        self.assertOK(ev)
+        self.assertTrue(ev.Exact)
+        self.assertEqual(len(ev.Shape.Edges), 1)
+        ratio = ev.Shape.Edges[0].Length / env.Shape.Edges[0].Length
+        self.assertAlmostEqual(ratio, abs(res.S), delta=1e-7 * abs(res.S))
+        # an Evolutoid of it with the conjugate-free angle 90 deg still composes
+        ev2 = co.make_evolutoid(self.doc, ev, math.pi / 2)
+        self.assertOK(ev2)
+        # one angle of a pair alone is no real curve: refused with the reason
+        ev.Angles = co.format_angle(res.betas[[abs(b.imag) > 1e-3 for b in res.betas].index(True)])
+        self.doc.recompute()
+        self.assertInvalid(ev, "conjugat")
+        # complex angles on an edge: refused, the edge has no exact evolutoid
+        circle = self.doc.addObject("Part::Feature", "C")
+        circle.Shape = Part.makeCircle(2.0)
+        ev3 = co.make_evolutoid(self.doc, circle, angles="0.3i, -0.3i")
+        self.assertInvalid(ev3, "ChainEnvelope source")
+        ev4 = co.make_evolutoid(self.doc, env, angles="0.3q")
+        self.assertInvalid(ev4, "Angles", "no number")
 
     def test_evolute_of_a_circle_is_its_centre(self):
         env = co.make_chain_envelope(self.doc, [(1, 0, 0)], offset=2)    # circle r=2 about 1
@@ -497,12 +559,14 @@ class ChainObjects(unittest.TestCase):
         ev = co.make_evolutoid(self.doc, env, math.pi / 2)
         env.removeProperty("SimilarEvolutoids")
         ev.removeProperty("Tolerance")
+        ev.removeProperty("Angles")
         path = os.path.join(self.tmp, "old.FCStd")
         self.doc.saveAs(path)
         FreeCAD.closeDocument(self.doc.Name)
         doc = FreeCAD.openDocument(path)
         env, ev = doc.getObject("ChainEnvelope"), doc.getObject("Evolutoid")
         self.assertEqual(ev.Tolerance, co.DEFAULT_TOLERANCE)
+        self.assertEqual(ev.Angles, "")                    # empty: Beta, Iterations as before
         self.assertIn("SimilarEvolutoids", env.PropertiesList)
         env.touch()
         doc.recompute()

@@ -9,7 +9,9 @@ the drawn circles, the drawn target points are where the path tangents of
 points on the drawn circle meet (velocities by numerical differentiation of
 the positions a(t) z' + b(t), evaluated here from the coefficient lists).
 """
+import cmath
 import itertools
+import math
 import os
 import shutil
 import sys
@@ -113,6 +115,7 @@ class PolePlanObjects(unittest.TestCase):
     def test_docstring_examples(self):
         import doctest
         res = doctest.testmod(eo)
+        self.assertEqual(eo.PolePlanProxy.__module__, "RationalMotion.app.equiform_objects")
         self.assertEqual(res.failed, 0)
         self.assertGreater(res.attempted, 5)
 
@@ -368,9 +371,56 @@ class PolePlanObjects(unittest.TestCase):
         self.assertPlanMatches(plan, self.core(0.5))
         FreeCAD.closeDocument(doc.Name)
 
+    def test_q_points_and_spirals(self):
+        """Seed 002 extras drawn: q_ab where the velocities (3.1, written here) are opposite
+        (1e-12), and each spiral edge through SpiralPoint lies on the logarithmic spiral
+        |z - p| = |z0 - p| e^{rho cos(sigma) s}, arg(z - p) = arg(z0 - p) + rho sin(sigma) s."""
+        m1, m2, m3 = self.three()
+        plan = eo.make_pole_plan(self.doc, [m1, m2, m3], t=0.2, extent=50.0)
+        self.assertNotIn("q12", plan.Labels)
+        self.assertTrue(any(e.startswith("q12") and e.endswith("[hidden]")
+                            for e in plan.Elements))
+        plan.ShowQPoints = True
+        self.doc.recompute()
+        self.assertEqual(plan.Status, "OK")
+        core = self.core(0.2)
+        pts = drawn_points(plan)
+        c, p = core.spiral_constants, core.poles
+        for a, b in [(1, 2), (1, 3), (2, 3)]:
+            q = pts[f"q{a}{b}"]
+            va, vb = c[a] * (q - p[a]), c[b] * (q - p[b])
+            self.assertLess(abs(va + vb), 1e-12 * max(abs(va), abs(vb)))
+        plan.ShowSpirals = True
+        plan.SpiralPoint = FreeCAD.Vector(0.5, -0.25, 0)
+        self.doc.recompute()
+        self.assertEqual(plan.Status, "OK")
+        edges = drawn_edges(plan)
+        z0 = 0.5 - 0.25j
+        for k in (1, 2, 3):
+            e = edges[f"Sp{k}"]
+            ck, pk = c[k], p[k]
+            rho, sigma = abs(ck), cmath.phase(ck)
+            for u in np.linspace(e.FirstParameter, e.LastParameter, 23):
+                z = cz(e.valueAt(u)) - pk
+                # s from the turning, then the radius it must have
+                s = (cmath.phase(z / (z0 - pk))) / (rho * math.sin(sigma))
+                # the turning is known mod 2 pi: pick the s whose radius fits best
+                cands = [s + 2 * math.pi * j / (rho * math.sin(sigma)) for j in range(-3, 4)]
+                err = min(abs(abs(z) - abs(z0 - pk) * math.exp(rho * math.cos(sigma) * sc))
+                          for sc in cands)
+                self.assertLess(err, 1e-6 * abs(z0 - pk), (k, u))
+            self.assertTrue(any(t.startswith(f"Sp{k}") and "approximated" in t
+                                for t in plan.Elements))
+        plan.SpiralTurn = -5
+        self.doc.recompute()
+        self.assertTrue(plan.Status.startswith("Invalid"), plan.Status)
+        self.assertIn("SpiralTurn", plan.Status)
+
     def test_old_file_gains_new_properties(self):
         m1, m2, m3 = self.three()
         plan = eo.make_pole_plan(self.doc, [m1, m2], t=0.3)
+        for name in ("ShowQPoints", "ShowSpirals", "SpiralPoint", "SpiralTurn"):
+            plan.removeProperty(name)
         plan.removeProperty("Extent")
         m1.removeProperty("D")
         path = os.path.join(self.tmp, "old.FCStd")
@@ -379,6 +429,8 @@ class PolePlanObjects(unittest.TestCase):
         doc = FreeCAD.openDocument(path)
         plan, m1 = doc.getObject("PolePlan"), doc.getObject("M1")
         self.assertEqual((plan.Extent, m1.D), (0.0, "1"))
+        self.assertEqual((plan.ShowQPoints, plan.ShowSpirals, plan.SpiralTurn),
+                         (False, False, 180.0))
         plan.touch()
         doc.recompute()
         self.assertEqual(plan.Status, "OK")
