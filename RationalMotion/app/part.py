@@ -210,7 +210,7 @@ def check_degree(degree, what):
     """ValueError when ``degree`` exceeds OCC's B-spline limit (25), before any work."""
     if degree > OCC_MAX_DEGREE:
         raise ValueError(f"{what} has degree {degree}; OCC's B-splines allow at most "
-                         f"{OCC_MAX_DEGREE} (Geom_BSplineSurface::MaxDegree): choose a motion "
+                         f"{OCC_MAX_DEGREE}: choose a motion "
                          f"of order <= {OCC_MAX_DEGREE} and profile curves of degree <= "
                          f"{OCC_MAX_DEGREE}")
 
@@ -496,7 +496,7 @@ def _match_ends(P, W, tol):
     pole gap of the pairs."""
     corners = np.array([Pj[0, -side] for Pj in P for side in (0, 1)])
     cell = 4.0 * tol
-    keys = [tuple(k) for k in np.floor(corners / cell).astype(np.int64).tolist()]
+    keys = [tuple(int(x) for x in k) for k in np.floor(corners / cell).tolist()]
     pts = corners.tolist()
     buckets = {}
     for node, key in enumerate(keys):
@@ -1027,6 +1027,8 @@ def curve_from_edge(edge, size=None):
         raise ValueError(f"edge of type {ctype} is only {length:.3g} long, shorter than "
                          f"OCC's tolerance {OCC_CONFUSION:g}; delete it from the sketch (or "
                          "merge its end points)")
+    if ctype in ("Line", "LineSegment"):
+        return _line_curve(edge, ctype, size)
     try:
         bc = _clamped_bspline(edge)
         curve = curve_from_bspline(bc)
@@ -1052,6 +1054,28 @@ def curve_from_edge(edge, size=None):
                           f"{dev / size:.2g} of the profile size); the Bewegflaeche "
                           "of this edge is not exact - use lines, arcs, conics or "
                           "B-splines instead")
+    return curve, rep
+
+
+def _line_curve(edge, ctype, size):
+    """A straight edge as the degree-1 B-spline through its ends (what toNurbs gives,
+    without its cost: a profile of 200 lines converts 5x faster).  A line's
+    parametrization is affine, so the curve agrees with ``edge.valueAt`` at every
+    parameter; checked at the midpoint."""
+    a, b = edge.ParameterRange
+    p0, p1, pm = edge.valueAt(a), edge.valueAt(b), edge.valueAt(0.5 * (a + b))
+    dev = ((p0 + p1) * 0.5 - pm).Length
+    poles = [(p0.x, p0.y, p0.z), (p1.x, p1.y, p1.z)]
+    reversed_ = edge.Orientation == "Reversed"
+    if reversed_:
+        poles = poles[::-1]
+    curve = NurbsCurve(1, [a, a, b, b], poles, [1.0, 1.0])
+    exact = dev <= EXACT_RTOL * size
+    rep = {"type": ctype, "exact": exact, "deviation": dev, "reversed": reversed_,
+           "degree": 1, "poles": 2}
+    if not exact:
+        rep["message"] = (f"edge of type {ctype} is not straight in its parametrization "
+                          f"(deviation {dev:.3g}); please report this sketch")
     return curve, rep
 
 
