@@ -12,7 +12,6 @@
   <icon>icons/RationalMotion.svg</icon>
   <freecadmin>0.20</freecadmin>
   <depend type="python">numpy</depend>
-  <depend type="python">sympy</depend>
   <tag>kinematics</tag>
   <tag>NURBS</tag>
   <tag>motion</tag>
@@ -26,7 +25,6 @@
       <icon>icons/RationalMotion.svg</icon>
       <freecadmin>0.20</freecadmin>
       <depend type="python">numpy</depend>
-      <depend type="python">sympy</depend>
     </workbench>
   </content>
 </package>

@@ -27,6 +27,7 @@ from fractions import Fraction
 import numpy as np
 
 from .algebra.polynomial import Poly, as_poly, poly_gcd, is_exact_number, to_fraction
+from .algebra.linalg import rank, solve
 from .algebra.quaternion import (DualQuaternion, qconj, qmul, qnorm2, rotation_matrix_scaled,
                                  lemma2_rotation, dot3)
 from .nurbs import curve_from_homogeneous
@@ -376,12 +377,10 @@ class Motion:
         if self.klass == 0:
             return None
         rows = [[to_fraction(c) for c in _padded(p, self.klass)] for p in self.d[1:]]
-        import sympy
-        Mx = sympy.Matrix(rows)
-        if Mx.rank() != 1:
+        if rank(rows) != 1:
             return None
-        j = next(j for j in range(Mx.shape[1]) if any(Mx[i, j] != 0 for i in range(3)))
-        n = np.array([float(Mx[i, j]) for i in range(3)])
+        j = next(j for j in range(len(rows[0])) if any(rows[i][j] != 0 for i in range(3)))
+        n = np.array([float(rows[i][j]) for i in range(3)])
         return n / np.linalg.norm(n)
 
     def classify(self):
@@ -493,8 +492,7 @@ def _check_orthogonal(A, b00):
 
 
 def _fixed_point(M):
-    """Solve ``v + v0 U c = v0 xi c`` identically in t for a constant c."""
-    import sympy
+    """Solve ``v + v0 U c = v0 xi c`` identically in t for a constant c (exact)."""
     B = M._B
     rows, rhs = [], []
     deg = M.order
@@ -504,15 +502,11 @@ def _fixed_point(M):
         for n in range(deg + 1):
             rows.append([to_fraction(_padded(c, deg)[n]) for c in cols])
             rhs.append(to_fraction(_padded(B[i + 1][0], deg)[n]))
-    Mx = sympy.Matrix(rows)
-    bx = sympy.Matrix(rhs)
-    aug = Mx.row_join(bx)
-    if aug.rank() != Mx.rank():
+    sol = solve(rows, rhs)
+    if sol is None:
         return None
     if M.klass == 0:
         return None          # a translation has a fixed point only if it is the identity
-    sol, params = Mx.gauss_jordan_solve(bx)
-    sol = sol.subs({p: 0 for p in params})
     return tuple(float(x) for x in sol)
 
 

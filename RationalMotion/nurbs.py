@@ -22,6 +22,7 @@ True
 """
 from __future__ import annotations
 
+import functools
 import math
 from fractions import Fraction
 
@@ -30,6 +31,7 @@ import numpy as np
 from .algebra.polynomial import Poly, as_poly, is_exact_number, to_fraction
 
 __all__ = ["NurbsCurve", "NurbsSurface", "basis_functions", "power_to_bernstein",
+           "bernstein_float",
            "positive_pieces", "curve_from_homogeneous", "bezier_pieces",
            "check_range", "knots_with_multiplicities"]
 
@@ -291,6 +293,10 @@ def power_to_bernstein(coeffs, t0, t1, degree):
     ``p(t) = sum_i b_i C(n,i) s^i (1-s)^(n-i)``, ``s = (t - t0)/(t1 - t0)``.
     Exact for exact coefficients and endpoints:
     ``b_k = sum_{j<=k} C(k,j)/C(n,j) c_j`` with ``c_j`` the coefficients in ``s``.
+    Float input takes the float path of :func:`bernstein_float` (the blossom,
+    with an a-priori error bound) and falls back to the exact conversion of the
+    binary values, rounded once, where that bound is not below ``1e-12`` of the
+    result.
 
     >>> power_to_bernstein([0, 0, 1], 0, 1, 2)   # t^2
     [0, 0, 1]
@@ -299,8 +305,16 @@ def power_to_bernstein(coeffs, t0, t1, degree):
     if p.degree > degree:
         raise ValueError(f"polynomial of degree {p.degree} does not fit degree {degree}")
     exact = p.is_exact and is_exact_number(t0) and is_exact_number(t1)
-    # Always convert exactly (floats at their binary value) and round once at the end:
-    # the float change of basis is ill-conditioned at high degree.
+    if not exact:
+        b, ok = bernstein_float([p.coeffs], t0, t1, degree)
+        if ok[0]:
+            return b[:, 0].tolist()
+        return [float(c) for c in _bernstein_exact(p, t0, t1, degree)]
+    return [int(c) if c.denominator == 1 else c for c in _bernstein_exact(p, t0, t1, degree)]
+
+
+def _bernstein_exact(p, t0, t1, degree):
+    """Exact Bernstein coefficients (Fractions; floats at their binary value)."""
     p = p.exact()
     t0, t1 = to_fraction(t0), to_fraction(t1)
     c = list(p.compose_affine(t0, t1 - t0).coeffs)
@@ -311,10 +325,115 @@ def power_to_bernstein(coeffs, t0, t1, degree):
         for j in range(k + 1):
             if c[j] != 0:
                 acc += Fraction(math.comb(k, j), math.comb(degree, j)) * c[j]
-        if exact:
-            out.append(int(acc) if acc.denominator == 1 else acc)
-        else:
-            out.append(float(acc))
+        out.append(acc)
+    return out
+
+
+_EPS = np.finfo(float).eps
+FLOAT_TOLERANCE = 1e-12       # accept the float path if its error bound is below this
+
+
+@functools.lru_cache(maxsize=512)
+def _blossom_matrix(t0, t1, n):
+    """``M[k, j] = blossom of t^j at (t0 x (n-k), t1 x k) = e_j(...) / C(n, j)``.
+
+    The k-th Bernstein coefficient on [t0, t1] of ``sum a_j t^j`` is ``(M a)_k``
+    (the polar form at the interval ends).  ``e_j`` is the j-th elementary
+    symmetric function of the multiset, the coefficients of
+    ``(1 + t0 z)^(n-k) (1 + t1 z)^k``; all its terms are bounded by
+    ``C(n, j) R^j`` (``R = max |t0|, |t1|``), so ``|M[k, j]| <= R^j`` and the
+    rounding error of each entry is a few ulps of ``R^j``.
+    """
+    binom = np.array([math.comb(n, j) for j in range(n + 1)], dtype=float)
+    M = np.empty((n + 1, n + 1))
+    if n * math.log10(max(abs(t0), abs(t1), 1.0)) > 300:
+        M.fill(np.inf)                          # would overflow: the exact path decides
+        return M, np.full(n + 1, np.inf)
+    for k in range(n + 1):
+        A = np.array([math.comb(n - k, i) for i in range(n - k + 1)], float) * \
+            float(t0) ** np.arange(n - k + 1)
+        B = np.array([math.comb(k, i) for i in range(k + 1)], float) * \
+            float(t1) ** np.arange(k + 1)
+        M[k] = np.convolve(A, B) / binom
+    R = max(abs(float(t0)), abs(float(t1)), 1e-300)
+    M.setflags(write=False)
+    return M, R ** np.arange(n + 1)
+
+
+def bernstein_float(columns, t0, t1, degree):
+    """Bernstein coefficients of several float polynomials at once, in floats.
+
+    ``columns`` is a sequence of coefficient sequences (lowest degree first).
+    Returns ``(b, ok)``: ``b`` of shape ``(degree + 1, len(columns))`` and a
+    boolean array ``ok``, True where the a-priori bound
+    ``|error| <= 4 (n + 2) eps sum_j |a_j| R^j`` (blossom in floats,
+    ``R = max(|t0|, |t1|)``) is at most ``FLOAT_TOLERANCE`` times the largest
+    ``|b_k|`` of that column.  Columns that are not ok must be converted exactly.
+
+    >>> b, ok = bernstein_float([[1.0, 0.0, 1.0]], -1.0, 2.0, 2)   # 1 + t^2
+    >>> b[:, 0].tolist(), bool(ok[0])
+    ([2.0, -1.0, 5.0], True)
+    """
+    b, bound, ok = _bernstein_float_bound(columns, t0, t1, degree)
+    return b, ok
+
+
+def _bernstein_float_bound(columns, t0, t1, n):
+    A = np.zeros((n + 1, len(columns)))
+    for i, c in enumerate(columns):
+        A[:len(c), i] = c
+    M, Rj = _blossom_matrix(float(t0), float(t1), n)
+    b = M @ A
+    bound = (4 * (n + 2) * _EPS) * (Rj @ np.abs(A))
+    if np.isfinite(b).all():
+        ok = bound <= FLOAT_TOLERANCE * np.abs(b).max(axis=0)
+    else:
+        ok = np.isfinite(b).all(axis=0) & (bound <= FLOAT_TOLERANCE * np.abs(b).max(axis=0))
+    ok |= ~A.any(axis=0)                       # zero polynomials are exact
+    return b, bound, ok
+
+
+def _float_error(weight, t0, t1, degree):
+    """Float Bernstein coefficients of ``weight`` and their error bound, or None."""
+    b, bound, ok = _bernstein_float_bound([weight.coeffs], t0, t1, degree)
+    if not ok[0]:
+        return None
+    return b[:, 0], float(bound[0])
+
+
+def _decasteljau_halves(b):
+    """Bernstein coefficients of the two halves (de Casteljau at s = 1/2)."""
+    n = len(b) - 1
+    left, right = np.empty(n + 1), np.empty(n + 1)
+    cur = b.copy()
+    left[0], right[n] = cur[0], cur[n]
+    for r in range(1, n + 1):
+        cur = 0.5 * (cur[:-1] + cur[1:])
+        left[r], right[n - r] = cur[0], cur[-1]
+    return left, right
+
+
+def _float_positive_breaks(weight, t0, t1, degree, max_depth):
+    """Float version of :func:`positive_pieces`: breaks where every Bernstein coefficient
+    exceeds its error bound, or None when that is not proved by ``max_depth`` halvings
+    (then the exact path decides).  Each halving adds at most ``n eps max|b|``."""
+    first = _float_error(weight, t0, t1, degree)
+    if first is None:
+        return None
+    out = [float(t0)]
+    stack = [(float(t0), float(t1), first[0], first[1], 0)]
+    while stack:
+        a, b, bern, err, depth = stack.pop()
+        if np.all(bern > err):
+            out.append(b)
+            continue
+        if depth >= max_depth or np.all(bern < -err):
+            return None
+        L, R = _decasteljau_halves(bern)
+        err2 = err + (degree + 1) * _EPS * float(np.abs(bern).max())
+        m = 0.5 * (a + b)
+        stack.append((m, b, R, err2, depth + 1))
+        stack.append((a, m, L, err2, depth + 1))
     return out
 
 
@@ -325,17 +444,28 @@ def _midpoint(a, b):
     return 0.5 * (float(a) + float(b))
 
 
+def _is_float_case(weight, t0, t1):
+    return not (weight.is_exact and is_exact_number(t0) and is_exact_number(t1))
+
+
 def positive_pieces(weight, t0, t1, degree, max_depth=30):
     """Split ``[t0, t1]`` until the weight's Bernstein coefficients are all > 0.
 
     ``weight`` is the polynomial ``x0(t)`` (it must have no real root in the
     closed interval and be positive there; check before).  Returns the sorted
-    break points ``[t0, ..., t1]``.
+    break points ``[t0, ..., t1]``.  Float data are split in floats (de Casteljau
+    halving, each coefficient proved positive against its rounding-error bound);
+    exact data, or float data too close to zero for that proof, exactly.
     """
+    weight = as_poly(weight)
+    if _is_float_case(weight, t0, t1):
+        br = _float_positive_breaks(weight, t0, t1, degree, max_depth)
+        if br is not None:
+            return br
     out = [t0]
 
     def rec(a, b, depth):
-        bern = power_to_bernstein(weight, a, b, degree)
+        bern = _bernstein_exact(weight, a, b, degree)
         if all(c > 0 for c in bern):
             out.append(b)
             return
@@ -357,8 +487,14 @@ def _sign_on(weight: Poly, t0, t1, what):
     if weight.is_zero:
         raise ValueError(f"{what}: the weight x0(t) vanishes identically")
     # Bernstein coefficients of one sign prove the sign on the closed interval (the
-    # curve lies in their convex hull); only otherwise isolate the real roots (sympy).
-    bern = power_to_bernstein(weight, t0, t1, max(weight.degree, 1))
+    # curve lies in their convex hull).  Floats: proved against the rounding-error bound,
+    # after a few halvings; only otherwise isolate the real roots (exact, Sturm).
+    deg = max(weight.degree, 1)
+    if _is_float_case(weight, t0, t1):
+        for sg in (1, -1):
+            if _float_positive_breaks(weight * sg, t0, t1, deg, 6) is not None:
+                return sg
+    bern = _bernstein_exact(weight, t0, t1, deg)
     if all(c > 0 for c in bern):
         return 1
     if all(c < 0 for c in bern):

@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .algebra.exact import GaussianRational, gcd_qi, qi_conj, qi_divmod, qi_monic, qi_mul, \
+    qi_poly
 from .algebra.quaternion import qconj, qmul
 from .nurbs import NurbsSurface, check_range, power_to_bernstein, _join_knots
 
@@ -73,14 +75,6 @@ def axodes(motion, t_range, length=1.0):
     return _cone(centre, wf, t_range, length), _cone(centre, wm, t_range, length)
 
 
-def _sympy_poly(p, t, domain="QQ_I"):
-    import sympy
-    from .algebra.polynomial import to_fraction
-    fr = [to_fraction(c) for c in reversed(p.coeffs)]
-    return sympy.Poly([sympy.Rational(f.numerator, f.denominator) for f in fr], t,
-                      domain=domain)
-
-
 def motion_from_spherical_curve(x):
     """A spherical motion of order ``2k`` whose trajectory of (0, 0, 1) is ``x`` (Folgerung 9).
 
@@ -88,9 +82,9 @@ def motion_from_spherical_curve(x):
     ``x0^2 = x1^2 + x2^2 + x3^2`` (a rational curve of degree ``2k`` on the unit
     sphere).  With ``U e3 = (2(d1 d3 + d0 d2), 2(d2 d3 - d0 d1), d0^2 - d1^2 - d2^2 + d3^2)``
     one has ``x1 + i x2 = 2 (d1 + i d2)(d3 - i d0)``, ``x0 + x3 = 2 |d3 - i d0|^2``;
-    ``a = d3 - i d0`` is assembled from the factors over Q(i) shared by
-    ``x1 + i x2`` and ``x0 + x3`` (Dietz-Hoschek-Jüttler), ``b = d1 + i d2 = x1 + i x2 / (2a)``
-    up to a constant.
+    ``a = d3 - i d0`` is the part of ``x0 + x3`` over Q(i) shared with ``x1 + i x2``
+    (Dietz-Hoschek-Jüttler), found by gcds over Q(i) (no factorization; see
+    ``_conjugate_split``), and ``b = d1 + i d2 = (x1 + i x2) / (2a)`` up to a constant.
 
     >>> import RationalMotion as rm
     >>> S = rm.motions.spherical(k=2, seed=1)
@@ -98,7 +92,6 @@ def motion_from_spherical_curve(x):
     >>> M.order
     4
     """
-    import sympy
     from .algebra.polynomial import as_poly
     from .motion import Motion
     xs = [as_poly(c, f"x{i}") for i, c in enumerate(x)]
@@ -108,60 +101,95 @@ def motion_from_spherical_curve(x):
         raise ValueError("motion_from_spherical_curve needs exact (int/Fraction) coefficients")
     if not (xs[0] * xs[0] - xs[1] * xs[1] - xs[2] * xs[2] - xs[3] * xs[3]).is_zero:
         raise ValueError("the curve is not on the unit sphere: x0^2 != x1^2 + x2^2 + x3^2")
-    t = sympy.Symbol("t")
-    I = sympy.I
-    w = _sympy_poly(xs[1], t) + I * _sympy_poly(xs[2], t)
-    s = _sympy_poly(xs[0] + xs[3], t)
-    if s.is_zero:
+    w = qi_poly([GaussianRational(r, i) for r, i in _zip_pad(xs[1].coeffs, xs[2].coeffs)])
+    s = qi_poly((xs[0] + xs[3]).coeffs)
+    if not s:
         # x3 = -x0: the curve is the constant point (0, 0, -1); d = i
         raise ValueError("the curve is the single point (0, 0, -1), not a curve")
-    def conj(p):
-        return sympy.Poly([sympy.conjugate(c) for c in p.all_coeffs()], t, domain="QQ_I")
-
-    a = sympy.Poly(1, t, domain="QQ_I")
-    _, factors = sympy.factor_list(s)
-    done = set()
-    for f, e in factors:
-        fc = conj(f).monic()
-        f = f.monic()
-        key = frozenset([tuple(f.all_coeffs()), tuple(fc.all_coeffs())])
-        if key in done:
-            continue
-        done.add(key)
-        if f == fc:                       # self-conjugate: half of the multiplicity
-            a *= f ** (e // 2)
-            continue
-        ef = e                            # s = a conj(a): f and conj(f) appear e times each
-        mw = 0
-        q = w
-        while True:
-            qq, r = q.div(f)
-            if not r.is_zero or q.is_zero:
-                break
-            mw += 1
-            q = qq
-        alpha = min(ef, mw)
-        a *= f ** alpha * fc ** (ef - alpha)
-    aa = a * conj(a)
-    lam = sympy.nsimplify(2 * aa.LC() / s.LC())
-    b, r = (w * lam).div(a * 2)
-    if not r.is_zero:
+    a = _conjugate_split(s, w)
+    aa = qi_mul(a, qi_conj(a))
+    lam = 2 * aa[-1] / s[-1]                     # real: a conj(a) and s are real
+    b, r = qi_divmod(qi_mul(w, [lam]), qi_mul(a, [GaussianRational(2)]))
+    if r:
         raise ValueError("could not split x1 + i x2 (the curve is not a trajectory of a "
                          "spherical rational motion of this form)")
-
-    def parts(p):
-        coeffs = list(reversed(p.all_coeffs())) or [0]
-        re = [sympy.re(c) for c in coeffs]
-        im = [sympy.im(c) for c in coeffs]
-        return ([_frac(c) for c in re], [_frac(c) for c in im])
-
-    a_re, a_im = parts(a)
-    b_re, b_im = parts(b)
+    a_re, a_im = _parts(a)
+    b_re, b_im = _parts(b)
     d = [[-c for c in a_im], b_re, b_im, a_re]
     return Motion(d=d, v0=[1], v=[[0], [0], [0]])
 
 
-def _frac(c):
-    from fractions import Fraction
-    c = __import__("sympy").Rational(c)
-    return Fraction(int(c.p), int(c.q))
+def _zip_pad(p, q):
+    n = max(len(p), len(q))
+    return [(p[i] if i < len(p) else 0, q[i] if i < len(q) else 0) for i in range(n)]
+
+
+def _parts(p):
+    p = p or [GaussianRational()]
+    return [_norm(c.re) for c in p], [_norm(c.im) for c in p]
+
+
+def _norm(f):
+    return int(f) if f.denominator == 1 else f
+
+
+def _conjugate_split(s, w):
+    """A polynomial ``a`` over Q(i) with ``a | w`` and ``a conj(a) = c s`` (c in Q).
+
+    ``s`` is real and ``s = 2 a0 conj(a0)``, ``w = 2 a0 b0`` for some unknown
+    ``a0, b0`` (seed 000, Folgerung 9).  With ``G = gcd(s, w)`` (over Q(i)),
+    ``E = G conj(G) / s`` is real and ``a = G / K`` for any ``K | G`` with
+    ``K conj(K) = E``: the same problem of lower degree (per irreducible factor
+    f of s, ``mult_f(G) + mult_conj(f)(G) >= mult_f(s)``).  Only when ``s | w``
+    does the degree not drop; then ``a`` is a "Gaussian square root" of ``s``,
+    found from the numerical roots of ``s`` (one of each conjugate pair) and
+    verified exactly.
+    """
+    s = qi_monic(s)
+    G = gcd_qi(s, w)
+    if len(G) == len(s):
+        return _gaussian_square_root(s)
+    E, r = qi_divmod(qi_mul(G, qi_conj(G)), s)
+    if r:
+        raise ArithmeticError("Folgerung 9: G conj(G) is not divisible by s")
+    if len(E) == 1:
+        return G
+    K = _conjugate_split(E, G)
+    a, r = qi_divmod(G, K)
+    return a
+
+
+def _gaussian_square_root(s):
+    """``a`` over Q(i) with ``a conj(a) = s`` for the real monic ``s`` (exact check).
+
+    The roots of ``a`` are one of each conjugate pair of roots of ``s`` (real
+    roots, of even multiplicity, half of them); the candidates are tried until
+    ``L a`` (L the lead of the primitive integer form of s, Gauss's lemma over
+    Z[i]) rounds to Gaussian integers that pass the exact test.
+    """
+    import itertools
+    from .algebra.exact import complex_roots, to_integer
+    real = [c.re for c in s]
+    if any(c.im for c in s):
+        raise ArithmeticError("s must be real")
+    if len(s) == 1:
+        return [GaussianRational(1)]
+    L = to_integer(real)[-1]
+    zs = complex_roots([_norm(c) for c in real])
+    reals = sorted(z.real for z in zs if z.imag == 0)
+    upper = [z for z in zs if z.imag > 0]
+    if len(reals) % 2:
+        raise ValueError("the curve is not a trajectory of a spherical rational motion: "
+                         "x0 + x3 has a real root of odd multiplicity")
+    half = reals[::2]
+    target = s
+    for signs in itertools.product((1, -1), repeat=len(upper)):
+        roots = half + [z if sg > 0 else z.conjugate() for z, sg in zip(upper, signs)]
+        c = np.poly(np.asarray(roots, dtype=complex))[::-1] * L      # lowest first
+        cand = qi_monic([GaussianRational(round(z.real), round(z.imag)) for z in c])
+        if len(cand) == len(roots) + 1 and qi_mul(cand, qi_conj(cand)) == target:
+            return cand
+    raise ValueError("Folgerung 9: could not split x0 + x3 = a conj(a) over Q(i) "
+                     "(the curve is not a trajectory of a spherical rational motion with "
+                     "rational coefficients, or its coefficients are too large for the "
+                     "numerical root step)")

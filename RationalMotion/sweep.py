@@ -29,8 +29,8 @@ from __future__ import annotations
 import warnings
 import numpy as np
 
-from .algebra.polynomial import is_exact_number
-from .nurbs import (NurbsCurve, NurbsSurface, check_range, positive_pieces,
+from .algebra.polynomial import is_exact_number, to_fraction
+from .nurbs import (NurbsCurve, NurbsSurface, bernstein_float, check_range, positive_pieces,
                     power_to_bernstein, _sign_on, _join_knots)
 
 __all__ = ["sweep", "matrix_bezier_pieces", "StraightProfileWarning"]
@@ -41,7 +41,17 @@ class StraightProfileWarning(UserWarning):
 
 
 def _bernstein_matrices(polys, a, b, degree):
-    """Bernstein coefficient matrices ``B_i`` (list of 4x4 nested lists) on [a, b]."""
+    """Bernstein coefficient matrices ``B_i`` on [a, b]: 4x4 nested lists (exact data) or
+    a (degree + 1, 4, 4) float array (float data: all 16 entries in one blossom product,
+    entries whose error bound fails converted exactly, see
+    :func:`~RationalMotion.nurbs.bernstein_float`)."""
+    flat = [polys[r][c] for r in range(4) for c in range(4)]
+    if not (is_exact_number(a) and is_exact_number(b) and all(p.is_exact for p in flat)):
+        Bm, ok = bernstein_float([p.coeffs for p in flat], a, b, degree)
+        for i in np.flatnonzero(~ok):
+            Bm[:, i] = power_to_bernstein(flat[i].exact(), to_fraction(a), to_fraction(b),
+                                          degree)
+        return Bm.reshape(degree + 1, 4, 4)
     cols = [[power_to_bernstein(polys[r][c], a, b, degree) for c in range(4)]
             for r in range(4)]
     return [[[cols[r][c][i] for c in range(4)] for r in range(4)] for i in range(degree + 1)]
@@ -65,7 +75,7 @@ def matrix_bezier_pieces(motion, t_range=None, full=False):
             cache.clear()
         cache[key] = _matrix_bezier_pieces(motion, t_range, full)
     breaks, pieces = cache[key]
-    return list(breaks), [list(p) for p in pieces]
+    return list(breaks), [p.copy() if isinstance(p, np.ndarray) else list(p) for p in pieces]
 
 
 def _matrix_bezier_pieces(motion, t_range, full):
@@ -117,9 +127,12 @@ def _u_data(motion, t_range, full, spline):
         return motion.bspline_matrices(t_range, full)
     breaks, pieces = matrix_bezier_pieces(motion, t_range, full)
     m = motion.order
+    if all(isinstance(pc, np.ndarray) for pc in pieces):
+        mats = np.concatenate([pieces[0]] + [pc[1:] for pc in pieces[1:]])
+        return m, _join_knots(breaks, m), mats
     mats = list(pieces[0])          # Bernstein matrices of all pieces, joints shared
     for pc in pieces[1:]:
-        mats += pc[1:]
+        mats += list(pc[1:])
     return m, _join_knots(breaks, m), mats
 
 
@@ -176,8 +189,11 @@ def sweep(motion, profile, t_range=None, full=False):
                 raise ValueError(f"sweep: profile entries must be NurbsCurve, got "
                                  f"{type(c).__name__}")
     m, knots_u, mats = _u_data(motion, t_range, full, spline)
-    exact_B = all(is_exact_number(x) for Bi in mats for row in Bi for x in row)
-    Bf = np.array([[[float(x) for x in row] for row in Bi] for Bi in mats])   # (nu, 4, 4)
+    if isinstance(mats, np.ndarray) and mats.dtype != object:
+        exact_B, Bf = False, np.asarray(mats, dtype=float)                    # float path
+    else:
+        exact_B = all(is_exact_number(x) for Bi in mats for row in Bi for x in row)
+        Bf = np.array([[[float(x) for x in row] for row in Bi] for Bi in mats])   # (nu, 4, 4)
     out = []
     if _is_straight(curves):
         warnings.warn("the profile is a straight line segment: Folgerung 8 (seed 000) "

@@ -3,9 +3,9 @@
 Coefficients are stored lowest degree first, as in ``numpy.polynomial``.
 ``int`` and ``fractions.Fraction`` coefficients stay exact through every
 operation (sum, product, exact division, derivative, gcd); floats give floats.
-The gcd and the root isolation are delegated to sympy (imported lazily), a
-well-kept computer-algebra library, so that importing the package needs numpy
-only.
+The gcd and the root isolation are exact and written in plain Python
+(:mod:`RationalMotion.algebra.exact`: integer pseudo-remainder sequences and
+Sturm sequences); the package needs numpy only.
 
 >>> p = Poly([1, 0, 1])          # 1 + t^2
 >>> (p * Poly([0, 1])).coeffs    # t + t^3
@@ -20,6 +20,8 @@ import numbers
 from fractions import Fraction
 
 import numpy as np
+
+from . import exact as _exact
 
 __all__ = ["Poly", "as_poly", "poly_gcd", "is_exact_number", "to_fraction",
            "check_coefficients"]
@@ -266,39 +268,54 @@ class Poly:
         return Poly._raw(c[::-1])
 
     def to_sympy(self, t):
+        """The same polynomial as a ``sympy.Poly`` over QQ (a test convenience; sympy is
+        imported only when this is called)."""
         import sympy
         fr = [to_fraction(c) for c in reversed(self.coeffs)]
         return sympy.Poly([sympy.Rational(f.numerator, f.denominator) for f in fr], t,
                           domain=sympy.QQ)
 
     def real_roots_in(self, t0, t1, closed=True):
-        """Real roots in the interval (exact isolation by sympy), as floats.
+        """Distinct real roots in the interval, as sorted floats (each within one ulp).
 
-        The polynomial's float coefficients are taken at their exact binary value.
+        Exact isolation by Sturm sequences of the square-free part and exact
+        bisection (:func:`~RationalMotion.algebra.exact.real_roots`); a root at an
+        end is found exactly.  Float coefficients and ends are taken at their exact
+        binary value.
+
+        >>> Poly([-2, 0, 1]).real_roots_in(0, 2)
+        [1.4142135623730951]
         """
-        import sympy
         if self.is_zero:
             raise ValueError("the zero polynomial vanishes everywhere")
         if self.degree == 0:
             return []
-        t = sympy.Symbol("t")
-        sp = self.to_sympy(t)
-        out = []
-        for r in sp.real_roots():
-            rf = float(sympy.N(r, 30))
-            lo, hi = to_fraction(t0), to_fraction(t1)
-            inside = (lo <= r <= hi) if closed else (lo < r < hi)
-            if bool(inside):
-                out.append(rf)
-        return sorted(set(out))
+        return _exact.real_roots(self.coeffs, to_fraction(t0), to_fraction(t1), closed)
+
+    def real_root_count(self, t0, t1, closed=True):
+        """Number of distinct real roots in ``[t0, t1]`` (exact, Sturm's theorem).
+
+        >>> Poly([0, -1, 0, 1]).real_root_count(-1, 1)
+        3
+        """
+        if self.is_zero:
+            raise ValueError("the zero polynomial vanishes everywhere")
+        return _exact.real_root_count(self.coeffs, to_fraction(t0), to_fraction(t1), closed)
 
     def roots(self):
-        """All complex roots (numerically, 30 significant digits, by sympy)."""
-        import sympy
+        """All complex roots with multiplicity, real ones first (sorted).
+
+        Exact data: square-free factors (exact), their number of real roots
+        (exact, Sturm), the roots as companion-matrix eigenvalues polished by
+        Newton's method: near double precision for each factor's simple roots
+        (:func:`~RationalMotion.algebra.exact.complex_roots`).
+
+        >>> Poly([1, 0, 1]).roots()
+        [-1j, 1j]
+        """
         if self.degree <= 0:
             return []
-        t = sympy.Symbol("t")
-        return [complex(r) for r in self.to_sympy(t).nroots(n=30, maxsteps=200)]
+        return _exact.complex_roots(self.coeffs)
 
 
 def as_poly(x, what="polynomial") -> Poly:
@@ -309,7 +326,7 @@ def as_poly(x, what="polynomial") -> Poly:
 
 
 def poly_gcd(*polys) -> Poly:
-    """Monic greatest common divisor of polynomials (exact, via sympy).
+    """Monic greatest common divisor of polynomials over Q (exact, integer PRS).
 
     Float coefficients are taken at their exact binary values, so a common
     factor of float polynomials is found only if it is exact.
@@ -322,14 +339,4 @@ def poly_gcd(*polys) -> Poly:
         return Poly([0])
     if any(p.degree == 0 for p in nz):
         return Poly([1])
-    import sympy
-    t = sympy.Symbol("t")
-    sp = [p.to_sympy(t) for p in nz]
-    g = sp[0]
-    for p in sp[1:]:
-        g = g.gcd(p)
-        if g.degree() == 0:
-            return Poly([1])
-    g = g.monic()
-    coeffs = [Fraction(int(c.p), int(c.q)) for c in reversed(g.all_coeffs())]
-    return Poly([int(c) if c.denominator == 1 else c for c in coeffs])
+    return Poly._raw(_exact.gcd_q(*[p.coeffs for p in nz]))
