@@ -157,7 +157,7 @@ def richardson_envelope(links, offset, phi, h=1e-3):
 #   ```sh       (sh, bash, shell, console) not run; its `make` targets and paths are checked.
 #   other       (no language, text, ...) not code.
 # Python blocks of one section (text between two headings) with the same kind share one
-# namespace and run in order.  An HTML comment in the text before a block changes that:
+# namespace and run in order (blocks of another kind between them do not matter).  An HTML comment in the text before a block changes that:
 #   <!-- test: continue -->      share the namespace of the previous Python block (any section)
 #   <!-- test: fresh -->         start a new namespace even inside a section
 #   <!-- test: skip REASON -->   do not run this block (a reason is required)
@@ -239,23 +239,27 @@ def doc_chains(path):
     Returns a list of ``(kind, [DocBlock, ...])``; skipped blocks are left out (see
     :func:`doc_blocks`).  Kinds "freecad" and "ocp" never share a namespace.
     """
-    chains, last = [], None
+    chains, last, by_section = [], None, {}
     for b in doc_blocks(path):
         if b.kind not in ("core", "freecad", "ocp") or b.skip is not None:
             continue
         what = {m for m, _ in b.marks}
         join = None
-        if last is not None and "fresh" not in what:
-            kind, members = last
-            if "continue" in what or (members[-1].section == b.section and kind == b.kind):
-                join = last
-        if join is None:
+        if "fresh" not in what:
             if "continue" in what:
-                raise ValueError(f"{b.where}: '<!-- test: continue -->' but no Python block "
-                                 "before it")
+                join = last
+                if join is None:
+                    raise ValueError(f"{b.where}: '<!-- test: continue -->' but no Python "
+                                     "block before it")
+            else:       # the section's chain of this kind (other kinds may come between)
+                join = by_section.get((b.section, b.kind))
+        if join is None:
             last = [b.kind, [b]]
             chains.append(last)
+            by_section[(b.section, b.kind)] = last
             continue
+        last = join
+        by_section[(b.section, b.kind)] = join
         kind = join[0]
         if {kind, b.kind} == {"freecad", "ocp"}:
             raise ValueError(f"{b.where}: a FreeCAD block and an OCP block cannot share a "

@@ -14,7 +14,8 @@ is tested without touching this file.  The convention (the parser is
     the cadquery venv ``.venv-cq`` (skipped when the venv is missing).
 
 - Python blocks of one section (the text between two Markdown headings) of the same kind
-  share one namespace and run in order.  An HTML comment in the text before a block changes
+  share one namespace and run in order (a block of another kind between them does not
+  break that: the plain-Python blocks of a section run apart from its FreeCAD blocks).  An HTML comment in the text before a block changes
   that::
 
       <!-- test: continue -->      share the namespace of the previous Python block,

@@ -584,7 +584,7 @@ def run_sweep(seed, first, count, hang=HANG):
                 os.remove(out)
             env = dict(os.environ, RM_FUZZ_CHILD_OUT=out, RM_FUZZ_CHILD_FIRST=str(nxt),
                        RM_FUZZ_CHILD_LAST=str(last), RM_FUZZ_SEED=str(seed),
-                       RM_FUZZ_CHILD_WORK=work, RM_FUZZ_CHILD_PID=str(os.getpid()))
+                       RM_FUZZ_CHILD_WORK=work)
             log = open(os.path.join(work, "child.log"), "w")
             proc = subprocess.Popen([freecadcmd, os.path.abspath(__file__)], cwd=work, env=env,
                                     stdout=log, stderr=subprocess.STDOUT)
@@ -688,9 +688,8 @@ class RandomDocuments(unittest.TestCase):
 
 
 # freecadcmd runs a file as a module named after it, so the child is told by the
-# environment (the parent's own process never has RM_FUZZ_CHILD_OUT set).
-if os.environ.get("RM_FUZZ_CHILD_OUT") and os.environ.get("RM_FUZZ_CHILD_PID") == \
-        str(os.getppid()):
+# environment: the parent passes RM_FUZZ_CHILD_OUT to the child only (never os.environ).
+if os.environ.get("RM_FUZZ_CHILD_OUT"):
     child_main()
 elif __name__ == "__main__":
     unittest.main()
