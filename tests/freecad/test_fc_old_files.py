@@ -54,6 +54,8 @@ class OldFilesCase(unittest.TestCase):
         cls.doc = FreeCAD.openDocument(path)
         cls.stored = {o.Name: shape_record(o.Shape) for o in cls.doc.Objects
                       if hasattr(o, "Shape")}
+        cls.stored_shapes = {o.Name: o.Shape.copy() for o in cls.doc.Objects
+                             if hasattr(o, "Shape")}
         for obj in cls.doc.Objects:
             obj.touch()
         cls.doc.recompute()
@@ -63,7 +65,7 @@ class OldFilesCase(unittest.TestCase):
         FreeCAD.closeDocument(cls.doc.Name)
         shutil.rmtree(cls.tmp, ignore_errors=True)
 
-    def assertSameShape(self, name, got, want):
+    def assertSameShape(self, name, got, want, samples=True):
         self.assertEqual(got["null"], want["null"], name)
         if want["null"]:
             return
@@ -81,7 +83,7 @@ class OldFilesCase(unittest.TestCase):
             for i, (g, w) in enumerate(zip(got[kind], want[kind])):
                 self.assertEqual(g["type"], w["type"], f"{name}: {kind}[{i}]")
                 for key in w:
-                    if key == "type":
+                    if key == "type" or (key == "points" and not samples):
                         continue
                     gv, wv = list(flatten(g[key])), list(flatten(w[key]))
                     self.assertEqual(len(gv), len(wv), f"{name}: {kind}[{i}].{key}")
@@ -130,11 +132,34 @@ class OldFilesCase(unittest.TestCase):
                     self.assertSameShape(name, self.stored[name], entry["shape"])
 
     def test_recomputed_shapes_are_the_saved_ones(self):
+        """NURBS data must be the same; lines, circles and points (the pole plan) must lie
+        on the saved shape, in any parametrization (FreeCAD 1.0 may start a circle
+        elsewhere), checked against the shape stored in the file by the old code."""
         for name, entry in self.saved.items():
             if "shape" in entry:
                 with self.subTest(obj=name):
-                    got = shape_record(self.doc.getObject(name).Shape)
-                    self.assertSameShape(name, got, entry["shape"])
+                    shape = self.doc.getObject(name).Shape
+                    self.assertSameShape(name, shape_record(shape), entry["shape"],
+                                         samples=False)
+                    self.assertOnEachOther(name, shape, self.stored_shapes[name],
+                                           entry["shape"])
+
+    def assertOnEachOther(self, name, a, b, want):
+        """Every non-B-spline edge of a lies on b and vice versa (sampled)."""
+        import Part
+        if want["null"]:
+            return
+        tol = REL * max(1.0, max(abs(c) for c in want["bbox"]))
+        for x, y in ((a, b), (b, a)):
+            if x.Faces:                  # faces: their NURBS data are compared exactly
+                continue
+            for e in x.Edges:
+                if e.Curve.TypeId == "Part::GeomBSplineCurve":
+                    continue
+                p0, p1 = e.ParameterRange
+                for u in [p0 + (p1 - p0) * i / 8 for i in range(9)]:
+                    d = y.distToShape(Part.Vertex(e.valueAt(u)))[0]
+                    self.assertLessEqual(d, tol, f"{name}: an edge left the saved shape")
 
 
 if __name__ == "__main__":
