@@ -1170,10 +1170,7 @@ class SplineMotion:
         self.poses = poses
         self.exact = exact
         self._pieces = None
-        m = self.order
-        T = np.array(_bern_to_mono(m), dtype=float)
-        Bf = self._B.astype(float)
-        self._C = np.einsum("ij,njab->niab", T, Bf)         # monomial in local s
+        self._Bf = self._B.astype(float)
         self._bf = np.array([float(b) for b in breaks])
         return self
 
@@ -1214,19 +1211,19 @@ class SplineMotion:
         gives the j-th t-derivative (within a piece; at a joint the right piece)."""
         scalar = np.ndim(t) == 0
         ta, j, s, h = self._locate(np.atleast_1d(t))
-        C = self._C[j]                                   # (N, m+1, 4, 4)
+        C = self._Bf[j]                                  # (N, m+1, 4, 4) Bernstein
         m = self.order
         if derivative:
-            for _ in range(derivative):
-                C = C[:, 1:] * np.arange(1, C.shape[1])[None, :, None, None]
+            for i in range(derivative):
+                C = (C[:, 1:] - C[:, :-1]) * (m - i)
             C = C / (h ** derivative)[:, None, None, None]
             if C.shape[1] == 0:
                 out = np.zeros((len(ta), 4, 4))
                 return out[0] if scalar else out
-        out = C[:, -1]
-        for i in range(C.shape[1] - 2, -1, -1):
-            out = out * s[:, None, None] + C[:, i]
-        del m
+        s4 = s[:, None, None, None]
+        while C.shape[1] > 1:                            # de Casteljau (stable)
+            C = C[:, :-1] * (1 - s4) + C[:, 1:] * s4
+        out = C[:, 0]
         return out[0] if scalar else out
 
     def apply(self, points, t):

@@ -32,7 +32,7 @@ from .motion import Motion
 
 __all__ = ["translation", "bezier_translation", "quadratic_translation", "cubic_translation",
            "quartic_translation", "darboux", "cubic_darboux", "roeschel_quartic",
-           "twin_crank", "spherical", "planar", "schoenflies", "generic", "FAMILIES"]
+           "twin_crank", "spherical", "planar", "schoenflies", "generic", "screw", "FAMILIES"]
 
 _Z = [0]
 
@@ -214,6 +214,23 @@ def generic(m, k, seed=0):
         if M.order == m and M.klass == k:
             return M
     raise RuntimeError(f"generic: no motion of order {m}, class {k} found")  # pragma: no cover
+
+
+def screw(pitch, turns=None, angle_range=None, axis=((0, 0, 0), (0, 0, 1)), tol=1e-9):
+    """The screw (helical) motion of ``pitch`` as a class-1 rational spline motion (MATH.md §7).
+
+    The rotation is exact (``t = tan(theta/2)``); the axial shift is approximated
+    with the certified bound ``.max_axial_error < tol`` (an absolute length).
+    ``pitch > 0`` right-handed, ``< 0`` left-handed; ``turns`` from angle 0 or
+    ``angle_range`` in radians; ``axis = (point, direction)``.  See
+    :func:`RationalMotion.screw.screw` (delegated there) for the construction.
+
+    >>> S = screw(2, turns=1, tol=1e-6)
+    >>> S.klass, float(S.t_range[1]) == 2 * math.pi, S.max_axial_error < 1e-6
+    (1, True, True)
+    """
+    from .screw import screw as _screw
+    return _screw(pitch, turns=turns, angle_range=angle_range, axis=axis, tol=tol)
 
 
 def _checked(M, m, k, name):
