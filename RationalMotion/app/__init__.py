@@ -16,9 +16,10 @@ from .part import to_face, to_edge, to_shape, profile_from_shape  # noqa: F401
 from .equiform_objects import make_equiform_motion, make_pole_plan  # noqa: F401
 from .chain_objects import make_chain_envelope, make_evolutoid  # noqa: F401
 from .recognition_object import make_recognition  # noqa: F401
-from .make import make_keyframe_motion  # noqa: F401
+from .make import make_keyframe_motion, make_helical_sweep  # noqa: F401
 
 __all__ = ["make_motion", "make_sweep", "make_trajectory", "make_axodes",
            "to_face", "to_edge", "to_shape", "profile_from_shape",
            "make_equiform_motion", "make_pole_plan", "make_chain_envelope", "make_evolutoid",
-           "make_recognition", "make_keyframe_motion"]
+           "make_recognition", "make_keyframe_motion",
+           "make_helical_sweep"]

@@ -27,7 +27,7 @@ from .axodes_object import AxodesProxy
 from .common import is_motion
 
 __all__ = ["make_motion", "make_sweep", "make_trajectory", "make_axodes",
-           "make_keyframe_motion", "VIEW_PROVIDERS"]
+           "make_keyframe_motion", "make_helical_sweep", "VIEW_PROVIDERS"]
 
 # Filled by the gui modules on import (kind -> callable(view_object)), so that
 # app/ never imports gui/.  Headless it stays empty and is never used.
@@ -161,6 +161,47 @@ def make_keyframe_motion(doc=None, objects_or_placements=(), kind="spline", cont
                             parametrization=parametrization, params=params, degree=degree,
                             klass=klass)
         _attach_view_provider(obj, "KeyframeMotion")
+        doc.recompute()
+    return obj
+
+
+def make_helical_sweep(doc=None, profile=None, pitch=1.0, turns=None, height=None, axis=None,
+                       handedness="right", tolerance=1e-7, mode=None, name="HelicalSweep"):
+    """A HelicalSweep: the Bewegfläche of ``profile`` under a screw motion (issue 10).
+
+    ``profile``: a sketch, an object with edges or ``(obj, "EdgeN")`` (as for
+    :func:`make_sweep`).  ``pitch`` > 0 is the axial rise per turn; ``turns`` or
+    ``height`` (axial length) the extent; ``handedness`` "right" or "left";
+    ``axis``: None (the sketch's z-axis), "sketch vertical axis", a datum line or
+    ``(obj, "EdgeN")``, or ``((x, y, z), (dx, dy, dz))``; ``tolerance``: the certified
+    bound of the axial error (absolute length); ``mode`` "faces", "shell" or
+    "solid" (a closed profile: a solid with caps).  Bad numbers raise ValueError.
+    """
+    import math
+    from .helical_object import HelicalSweepProxy, check_inputs, HANDS
+    doc = _document(doc)
+    if profile is None:
+        raise ValueError("make_helical_sweep: no profile; pass a sketch or edges")
+    links = profile_links(profile)
+    if turns is not None and height is not None:
+        raise ValueError("make_helical_sweep: give turns or height, not both")
+    if handedness not in HANDS:
+        raise ValueError(f"make_helical_sweep: handedness '{handedness}'; choose 'right' or "
+                         "'left'")
+    pitch = float(pitch)
+    if pitch < 0:
+        raise ValueError(f"make_helical_sweep: pitch {pitch:g} < 0; give the rise per turn "
+                         "(> 0) and handedness='left' for a left-handed helix")
+    n = (float(height) / pitch if pitch and height is not None and math.isfinite(pitch)
+         else float(turns if turns is not None else 1.0))
+    if height is not None and not math.isfinite(float(height)):
+        n = float("nan")
+    check_inputs(pitch, n, float(tolerance))
+    with transaction(doc, "Create helical Bewegfläche"):
+        obj = doc.addObject("Part::FeaturePython", name)
+        HelicalSweepProxy(obj, links, pitch=pitch, turns=turns, height=height, axis=axis,
+                          handedness=handedness, tolerance=tolerance, mode=mode)
+        _attach_view_provider(obj, "HelicalSweep")
         doc.recompute()
     return obj
 

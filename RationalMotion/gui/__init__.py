@@ -14,6 +14,7 @@ import FreeCAD
 TOOLS = ["motion_tool", "sweep_tool", "trajectory_tool", "classify_tool", "animate_tool",
          "axodes_tool"]
 OPTIONAL_TOOLS = ["equiform_tool", "chain_tool", "spherical_curve_tool", "keyframe_tool",
+                  "helical_tool",
                   "recognize_tool"]
 
 COMMANDS = []          # the kinematics commands (the first toolbar group)
