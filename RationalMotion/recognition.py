@@ -66,11 +66,14 @@ class Recognition:
     at check points, relative to the surface's size), ``order``, ``klass``.
 
     ``pieces`` is ``[(None, self)]`` for a surface that is one motion in its
-    parameter.  A surface joined from Bézier spans with different
-    parametrizations of the same motion (a whole-motion sweep: ``t = u``, then
-    ``t = 1/(2 - u)``) gives ``[((u0, u1), Recognition), ...]``, one per group
-    of spans; ``motion`` and ``profile`` are then those of the first piece and
-    reproduce the surface on its range.
+    parameter.  A surface made of spans that are not one polynomial motion in
+    u - different parametrizations of the same motion (a whole-motion sweep:
+    ``t = u``, then ``t = 1/(2 - u)``), or a rational spline motion
+    (Jüttler-Wagner; interior knots of multiplicity ``m - r``, split here into
+    Bézier spans by knot insertion) - gives ``[((u0, u1), Recognition), ...]``,
+    one per maximal group of spans that is one motion; ``motion``, ``profile``,
+    ``order`` and ``klass`` are then those of the first piece, which they
+    reproduce on its range, and ``deviation`` is the largest of all pieces.
     """
 
     def __init__(self, motion, profile, direction, deviation, congruence, pieces=None):
@@ -296,9 +299,35 @@ def _recognize_direction(surface, direction, tol):
         f"of order <= {deg} reproduces them: the best deviates by {best[0]:.3g}")
 
 
+def _insert_knot(knots, degree, H, u):
+    """Boehm's knot insertion of ``u`` once into the rows of homogeneous poles H (n, ..., 4)."""
+    k = int(np.searchsorted(knots, u, side="right")) - 1
+    Q = np.empty((H.shape[0] + 1,) + H.shape[1:])
+    Q[:k - degree + 1] = H[:k - degree + 1]
+    Q[k + 1:] = H[k:]
+    for i in range(k - degree + 1, k + 1):
+        a = (u - knots[i]) / (knots[i + degree] - knots[i])
+        Q[i] = a * H[i] + (1 - a) * H[i - 1]
+    return np.insert(knots, k + 1, u), Q
+
+
+def _bezier_spans(S):
+    """S with every interior u-knot of multiplicity degree_u (C0 joins; the same surface)."""
+    m = S.degree_u
+    knots = np.asarray(S.knots_u, dtype=float)
+    H = S.homogeneous_poles
+    vals, mults = np.unique(knots, return_counts=True)
+    for u, k in zip(vals[1:-1], mults[1:-1]):
+        for _ in range(m - k):
+            knots, H = _insert_knot(knots, m, H, u)
+    if H.shape[0] == S.poles.shape[0]:
+        return S
+    return NurbsSurface(m, S.degree_v, knots, S.knots_v, H[..., 1:] / H[..., :1], H[..., 0])
+
+
 def _span_slices(S):
-    """[(u0, u1, row slice)] of the Bézier spans of S in u, or None unless every interior
-    knot has multiplicity >= degree (C0 joins: each span's poles are a block of rows)."""
+    """[(u0, u1, row slice)] of the Bézier spans of S in u (interior knots of multiplicity
+    >= degree: C0 joins, each span's poles a block of rows), or None for one span."""
     vals, mults = np.unique(S.knots_u, return_counts=True)
     if len(vals) <= 2 or any(k < S.degree_u for k in mults[1:-1]):
         return None
@@ -322,7 +351,7 @@ def _sub_surface(S, first, last, spans):
 
 def _recognize_pieces(surface, direction, tol):
     """Groups of Bézier spans, each one motion in u (see Recognition.pieces), or None."""
-    S = surface if direction == "u" else _transposed(surface)
+    S = _bezier_spans(surface if direction == "u" else _transposed(surface))
     spans = _span_slices(S)
     if spans is None:
         return None
@@ -340,7 +369,7 @@ def _recognize_pieces(surface, direction, tol):
         rec.direction = direction
         pieces.append(((spans[first][0], spans[last][1]), rec))
         first = last + 1
-    if len(pieces) < 2 or len({(r.order, r.klass) for _, r in pieces}) != 1:
+    if len(pieces) < 2:
         return None
     head = pieces[0][1]
     dev, _ = congruence_deviation(surface, direction)

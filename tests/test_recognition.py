@@ -207,6 +207,49 @@ def test_whole_motion_sweeps_in_pieces(name):
         assert np.abs(cr - (c - R @ R1.T @ c1)).max() < 1e-8 * (1 + np.abs(c).max())
 
 
+def _pose_matrix(angle, c):
+    a = math.radians(angle)
+    Rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
+    Rx = np.array([[1, 0, 0], [0, math.cos(a / 2), -math.sin(a / 2)],
+                   [0, math.sin(a / 2), math.cos(a / 2)]])
+    M = np.eye(4)
+    M[:3, :3], M[:3, 3] = Rz @ Rx, c
+    return M
+
+
+@pytest.mark.parametrize("continuity", [1, 2])
+def test_spline_motion_in_pieces(continuity):
+    """A rational spline motion (rm.design.spline; interior knots of multiplicity m - r):
+    one piece per span, each of the spline's order and class, each the spline's motion
+    relative to its start (pose(t) pose(t_j)^-1, by 4x4 matrices)."""
+    poses = [_pose_matrix(0, (0, 0, 0)), _pose_matrix(40, (1, 0.5, 0)),
+             _pose_matrix(90, (2, 1, 1)), _pose_matrix(130, (3, 0, 1.5)),
+             _pose_matrix(170, (4, -1, 1))]
+    from RationalMotion import design
+    Msp = design.spline(poses, continuity=continuity)
+    S = rm.sweep(Msp, PROFILES["bspline"], t_range=Msp.t_range)
+    vals, mults = np.unique(S.knots_u, return_counts=True)
+    assert all(k == Msp.order - continuity for k in mults[1:-1])
+    rec = rm.recognize(S)
+    ranges = [r for r, _ in rec.pieces]
+    assert np.allclose(np.array(ranges).ravel(),
+                       np.repeat([float(t) for t in Msp.params], 2)[1:-1])
+    for (t0, t1), piece in rec.pieces:
+        assert (piece.order, piece.klass) == (Msp.order, Msp.klass)
+        assert piece.deviation < TOL
+
+        def H(t):
+            R, c = Msp.pose(t)
+            M = np.eye(4)
+            M[:3, :3], M[:3, 3] = R, c
+            return M
+        for t in np.linspace(t0, t1, 4):
+            want = H(t) @ np.linalg.inv(H(t0))
+            R, c = piece.motion.pose(t)
+            assert np.abs(R - want[:3, :3]).max() < 1e-8
+            assert np.abs(c - want[:3, 3]).max() < 1e-8
+
+
 @pytest.mark.parametrize("name", ["darboux", "cubic_darboux", "twin_crank", "roeschel_quartic",
                                   "generic(5,1)", "generic(6,3)"])
 def test_after_moebius_reparametrization(name):
