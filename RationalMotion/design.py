@@ -33,6 +33,7 @@ non-zero scale), a :class:`Pose`, or an object with ``Rotation.Q`` and
 """
 from __future__ import annotations
 
+import functools
 import math
 import numbers
 from fractions import Fraction
@@ -489,15 +490,36 @@ def _bern_mul(a, b):
         a = a[..., None]
     while b.ndim < a.ndim:
         b = b[..., None]
+    if not exact:
+        W = _mul_tensor(p, q)
+        a2 = np.broadcast_to(a, a.shape[:2] + np.broadcast_shapes(a.shape[2:], b.shape[2:]))
+        b2 = np.broadcast_to(b, b.shape[:2] + a2.shape[2:])
+        return np.einsum("ijl,ni...,nj...->nl...", W, a2, b2)
     shape = np.broadcast_shapes(a[:, 0].shape, b[:, 0].shape)
     out = np.zeros((shape[0], p + q + 1) + shape[1:], dtype=object if exact else float)
     if exact:
         out[:] = Fraction(0)
+    for i, j, w, wf in _mul_weights(p, q):
+        out[:, i + j] = out[:, i + j] + (a[:, i] * b[:, j]) * (w if exact else wf)
+    return out
+
+
+@functools.lru_cache(maxsize=256)
+def _mul_tensor(p, q):
+    W = np.zeros((p + 1, q + 1, p + q + 1))
+    for i, j, w, wf in _mul_weights(p, q):
+        W[i, j, i + j] = wf
+    return W
+
+
+@functools.lru_cache(maxsize=256)
+def _mul_weights(p, q):
+    out = []
     for i in range(p + 1):
         for j in range(q + 1):
             w = Fraction(_comb(p, i) * _comb(q, j), _comb(p + q, i + j))
-            out[:, i + j] = out[:, i + j] + (a[:, i] * b[:, j]) * (w if exact else float(w))
-    return out
+            out.append((i, j, w, float(w)))
+    return tuple(out)
 
 
 def _bern_elevate(a, m):
@@ -527,6 +549,14 @@ def _bern_to_mono(p):
 def _gram(p, l, h):
     """Gram matrix of the l-th t-derivatives of the degree-p Bernstein basis on a
     piece of length h: ``G[i, j] = int (b_i)^(l) (b_j)^(l) dt`` (exact rationals)."""
+    base = _gram1(p, l)
+    hf = Fraction(h) if is_exact_number(h) else None
+    fac = hf ** (1 - 2 * l) if hf is not None else float(h) ** (1 - 2 * l)
+    return [[x * fac for x in r] for r in base]
+
+
+@functools.lru_cache(maxsize=256)
+def _gram1(p, l):
     q = p - l
     if q < 0:
         return [[Fraction(0)] * (p + 1) for _ in range(p + 1)]
@@ -537,11 +567,8 @@ def _gram(p, l, h):
             D[i][i + k] += (-1) ** (l - k) * _comb(l, k) * _ff(p, l)
     g = [[Fraction(_comb(q, i) * _comb(q, j), _comb(2 * q, i + j) * (2 * q + 1))
           for j in range(q + 1)] for i in range(q + 1)]
-    hf = Fraction(h) if is_exact_number(h) else None
-    fac = hf ** (1 - 2 * l) if hf is not None else float(h) ** (1 - 2 * l)
-    out = [[sum(D[a][i] * g[a][b] * D[b][j] for a in range(q + 1) for b in range(q + 1))
-            for j in range(p + 1)] for i in range(p + 1)]
-    return [[x * fac for x in r] for r in out]
+    return tuple(tuple(sum(D[a][i] * g[a][b] * D[b][j] for a in range(q + 1)
+                           for b in range(q + 1)) for j in range(p + 1)) for i in range(p + 1))
 
 
 def _arr(rows, exact):
@@ -939,6 +966,13 @@ def _hermite_reduce(g, m, r, exact):
     p = g.shape[1] - 1
     if p <= m:
         return _bern_elevate(g, m)
+    T = _hermite_matrix(m, p, r, exact)
+    return np.einsum("ij,nj...->ni...", T, g) if not exact else \
+        np.stack([np.tensordot(T, g[i], axes=([1], [0])) for i in range(g.shape[0])])
+
+
+@functools.lru_cache(maxsize=64)
+def _hermite_matrix(m, p, r, exact):
     nint = m + 1 - 2 * (r + 1)
     pts = [Fraction(i, nint + 1) for i in range(1, nint + 1)]
     H, F = [], []
@@ -952,10 +986,7 @@ def _hermite_reduce(g, m, r, exact):
     Ha = _arr(H, True)
     Fa = _arr(F, True)
     T, _, _ = _affine(Ha, Fa)                         # exact (m+1, p+1)
-    if not exact:
-        T = T.astype(float)
-    return np.einsum("ij,nj...->ni...", T, g) if not exact else \
-        np.stack([np.tensordot(T, g[i], axes=([1], [0])) for i in range(g.shape[0])])
+    return T if exact else T.astype(float)
 
 
 def spline(poses, params=None, degree=None, continuity=2, closed=False, end_velocities=None):

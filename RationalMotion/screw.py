@@ -419,7 +419,7 @@ def _build(h, th0, th1, a, n, tol, choice, turns):
     M.angle_range = (th0, th1)
     M.turns = turns if turns is not None else (th1 - th0) / (2 * math.pi)
     M.tol = tol
-    M.max_axial_error = choice["bound"]
+    M.max_axial_error = float(choice["bound"])
     M.segment_angle = alpha
     M.segment_degree = deg
     M.segments = S

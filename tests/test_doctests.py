@@ -18,7 +18,8 @@ PACKAGES = {
 }
 MODULES = ["RationalMotion.algebra.polynomial", "RationalMotion.algebra.quaternion",
            "RationalMotion.nurbs", "RationalMotion.motion", "RationalMotion.motions",
-           "RationalMotion.sweep", "RationalMotion.spherical", "RationalMotion.profiles"]
+           "RationalMotion.sweep", "RationalMotion.spherical", "RationalMotion.profiles",
+           "RationalMotion.design", "RationalMotion.screw"]
 MODULES += [f"{pkg}.{m}" for pkg, mods in PACKAGES.items() for m in [""] + mods]
 
 
