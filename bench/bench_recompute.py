@@ -57,7 +57,7 @@ def zigzag_sketch(doc, n):
     return sk
 
 
-def loft_of(doc, sketch, motion_obj, t_range=(0.0, 1.0)):
+def loft_of(doc, sketch, motion_obj, t_range=(0.0, 1.0), solid=False):
     links = []
     for i in range(SECTIONS):
         t = t_range[0] + (t_range[1] - t_range[0]) * i / (SECTIONS - 1)
@@ -67,7 +67,7 @@ def loft_of(doc, sketch, motion_obj, t_range=(0.0, 1.0)):
         links.append(ln)
     loft = doc.addObject("Part::Loft", f"Loft{sketch.Name}")
     loft.Sections = links
-    loft.Solid = False
+    loft.Solid = solid
     loft.Ruled = False
     doc.recompute()
     return loft
@@ -105,6 +105,45 @@ def bench():
     return rows
 
 
+def closed_polygon_sketch(doc, n):
+    """A closed regular n-gon (issue 11's 200-edge solid case); datum "R" scales it."""
+    sk = doc.addObject("Sketcher::SketchObject", f"Polygon{n}")
+    pts = [V(3 + math.cos(2 * math.pi * i / n), math.sin(2 * math.pi * i / n), 0)
+           for i in range(n)]
+    for i in range(n):
+        sk.addGeometry(Part.LineSegment(pts[i], pts[(i + 1) % n]))
+    for i in range(n):
+        sk.addConstraint(Sketcher.Constraint("Coincident", i, 2, (i + 1) % n, 1))
+    c = sk.addConstraint(Sketcher.Constraint("DistanceX", -1, 1, 0, 1, 4.0))
+    sk.renameConstraint(c, "X0")
+    doc.recompute()
+    return sk
+
+
+def bench_solid(n=200):
+    """Mode "solid" (caps, one closed shell from shared edges) against a solid Loft."""
+    doc = FreeCAD.newDocument("BenchRecomputeSolid")
+    motion = app.make_motion(doc, rm.motions.darboux())
+    sk = closed_polygon_sketch(doc, n)
+    surf = app.make_sweep(doc, motion, sk, t_range=(0.0, 1.0), mode="solid")
+    assert surf.Status == "OK", surf.Status
+    loft = loft_of(doc, sk, motion, solid=True)
+    loft_ok = not loft.Shape.isNull() and loft.Shape.isValid()
+    ts, tl, tsk = [], [], []
+    for r in range(REPEATS):
+        sk.setDatum("X0", FreeCAD.Units.Quantity(f"{4.0 + 0.1 * (r % 2 + 1)} mm"))
+        tsk.append(timed(sk.recompute))
+        ts.append(timed(surf.recompute))
+        tl.append(timed(loft.recompute))
+        doc.recompute()
+    assert surf.Status == "OK" and surf.Shape.isValid() and len(surf.Shape.Solids) == 1
+    row = (f"{n} (closed, solid)", statistics.median(tsk), statistics.median(ts),
+           statistics.median(tl), len(surf.Shape.Faces),
+           len(loft.Shape.Faces) if loft_ok else 0, loft_ok)
+    FreeCAD.closeDocument(doc.Name)
+    return [row]
+
+
 def table(rows):
     lines = ["| profile edges | sketch solve [ms] | MotionSurface recompute [ms] "
              f"| Part Loft, {SECTIONS} sections [ms] | loft / surface | faces (surface, loft) |",
@@ -120,7 +159,7 @@ def table(rows):
 
 
 if __name__ in ("__main__", "bench_recompute"):    # freecadcmd names it after the file
-    text = table(bench())
+    text = table(bench() + bench_solid())
     print(text)
     out = os.environ.get("RM_BENCH_OUT")
     if out:

@@ -15,6 +15,9 @@
 # the loft (dense in its own (u, v)) projected onto the exact face, and dense exact points
 # measured against the loft shape (distToShape) - the larger one counts.
 # A loft that fails ("profiles are inconsistent" etc.) is reported as FAILED, not a crash.
+# Shells and solids (issue 11): the shell written from shared edges against the old sewing
+# route and, for a closed 200-edge polygon in mode "solid", against a solid Loft through 16
+# sections; large inputs (issue 13): a 2,000-edge polygon and a generic(24, 12) motion.
 # FreeCAD imports this file as a module: no `if __name__ == "__main__"` guard.
 import os
 import re
@@ -42,6 +45,8 @@ OUT = os.environ.get("RM_BENCH_OUT", os.path.join(HERE, "results.md"))
 REPEATS = int(os.environ.get("RM_BENCH_REPEATS", "5"))
 NS = [8, 16, 32, 64]
 GRID = int(os.environ.get("RM_BENCH_GRID", "41"))       # dense grid per direction
+# RM_BENCH_PARTS=solid,large runs only those parts (core, many, solid, large)
+PARTS = os.environ.get("RM_BENCH_PARTS", "core,many,solid,large").split(",")
 
 
 def progress(msg):
@@ -202,11 +207,107 @@ def many_edge_profile(n_edges=200, r=1.0, center=(3, 0, 0)):
     return Part.Wire(edges)
 
 
+def polygon_wire(n, r=1.0, cx=3.0):
+    """A closed regular n-gon in the plane y = 0."""
+    ang = np.linspace(0, 2 * np.pi, n + 1)[:-1]
+    pts = [V(cx + r * np.cos(a), 0, r * np.sin(a)) for a in ang]
+    return Part.makePolygon(pts + [pts[0]])
+
+
+def polygon_solid_rows(n=200, t_range=(-1, 2)):
+    """Issue 11: a closed 200-edge polygon, mode="solid" (caps), against a solid Loft
+    through 16 sections placed by the same motion, same run.  Ours is the whole chain a
+    recompute runs (convert, sweep, shape with its validity check)."""
+    name = f"{n}-edge closed polygon, solid, Darboux, t in [{t_range[0]}, {t_range[1]}]"
+    M = rm.motions.darboux()
+    wire = polygon_wire(n)
+
+    def ours():
+        curves = P.profile_from_shape(wire)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            S = rm.sweep(M, curves, t_range=t_range)
+        return S, P.to_shape(S, "solid")
+    t_ours, (S, solid) = median_time(ours, repeats=3)
+    ok = solid.ShapeType == "Solid" and solid.isValid() and solid.Volume > 0
+    progress(f"{name}: ours {t_ours:.3f} s, valid solid {ok}")
+    faces = [P.to_face(s) for s in S]
+    t_sew, _ = median_time(lambda: P._sewn_shape(faces, "solid", 10.0, 1e-7), repeats=1)
+    progress(f"{name}: sewing route (shape step only) {t_sew:.3f} s")
+    ts = np.linspace(float(t_range[0]), float(t_range[1]), 16)
+    places = [pose_placement(M, t) for t in ts]
+
+    def loft():
+        wires = []
+        for pl in places:
+            w = wire.copy()
+            w.Placement = pl.multiply(w.Placement)
+            wires.append(w)
+        return Part.makeLoft(wires, True, False, False)
+    try:
+        t_loft, lo = median_time(loft, repeats=1)
+        loft_txt = f"{t_loft * 1e3:.1f}"
+        loft_ok = lo.ShapeType == "Solid" and lo.isValid()
+    except Exception as exc:
+        t_loft, loft_txt, loft_ok = float("nan"), "FAILED", str(exc).strip()[:60]
+    progress(f"{name}: loft-16 solid {loft_txt} ms, valid {loft_ok}")
+    ratio = t_ours / t_loft if t_loft == t_loft else float("nan")
+    return [(name, f"ours: convert + sweep + solid from shared edges ({ratio:.2f}x loft)",
+             f"{t_ours * 1e3:.1f}", f"valid solid: {ok}, {len(solid.Faces)} faces", "-"),
+            (name, "old route: sewShape of faces + caps (shape step only)",
+             f"{t_sew * 1e3:.1f}", "-", "-"),
+            (name, "Part.makeLoft, 16 sections, solid", loft_txt,
+             f"valid solid: {loft_ok}", "-")]
+
+
+def large_input_rows():
+    """Issue 13: a 2,000-edge profile and a generic(24, 12) motion finish."""
+    rows = []
+    n = 2000
+    wire = polygon_wire(n)
+    M = rm.motions.darboux()
+    T = time.perf_counter
+    t0 = T()
+    curves = P.profile_from_shape(wire)
+    t1 = T()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        S = rm.sweep(M, curves, t_range=(-1, 2))
+    t2 = T()
+    solid = P.to_shape(S, "solid")
+    t3 = T()
+    ok = solid.ShapeType == "Solid" and solid.isValid()
+    progress(f"{n} edges: convert {t1 - t0:.2f} s, sweep {t2 - t1:.2f} s, solid {t3 - t2:.2f} s")
+    rows.append((f"{n}-edge closed polygon, solid, Darboux, t in [-1, 2]",
+                 f"ours: convert {t1 - t0:.2f} s + sweep {t2 - t1:.2f} s + solid "
+                 f"{t3 - t2:.2f} s", f"{(t3 - t0) * 1e3:.0f}",
+                 f"valid solid: {ok}, {len(solid.Faces)} faces", "-"))
+    t0 = T()
+    G = rm.motions.generic(24, 12, seed=1)
+    t1 = T()
+    circle = P.profile_from_shape(Part.Circle(V(3, 0, 0), V(0, 1, 0), 1.0).toShape())
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        S = rm.sweep(G, circle, t_range=(-1, 1))
+    t2 = T()
+    solid = P.to_shape(S, "solid")
+    t3 = T()
+    ok = solid.ShapeType == "Solid" and solid.isValid()
+    progress(f"generic(24, 12): motion {t1 - t0:.2f} s, sweep {t2 - t1:.2f} s, "
+             f"solid {t3 - t2:.2f} s")
+    rows.append(("generic(24, 12) (m=24), circle, t in [-1, 1]",
+                 f"ours: motion {t1 - t0:.2f} s + sweep {t2 - t1:.2f} s + solid "
+                 f"{t3 - t2:.2f} s", f"{(t3 - t0) * 1e3:.0f}",
+                 f"valid solid: {ok}, bidegree ({S[0].degree_u}, {S[0].degree_v})",
+                 str(sum(s.pole_count for s in S))))
+    return rows
+
+
 def fmt_dev(d):
     return f"{d:.1e}"
 
 
-def main():
+def core_rows():
     circle = Part.Circle(V(3, 0, 0), V(0, 1, 0), 1.0).toShape()
     cases = [("Darboux (m=2, k=1), t in [-1, 2]", rm.motions.darboux(), (-1, 2), circle),
              ("twin crank (m=4, k=2), t in [-1, 1]", rm.motions.twin_crank(), (-1, 1), circle),
@@ -225,7 +326,11 @@ def main():
                 rows.append((name, f"loft N={N}", f"{lo['time'] * 1e3:.2f}",
                              fmt_dev(lo["dev"]), str(lo["poles"])))
             progress(f"   loft N={N}: {rows[-1][2:]}")
+    return rows
 
+
+def many_edge_rows():
+    rows = []
     # a profile with 200 edges: conversion, sweep and faces, then sewing into one shell
     wire = many_edge_profile(200)
     M = rm.motions.darboux()
@@ -239,8 +344,10 @@ def main():
         return S, [P.to_face(s) for s in S]
     t_sweep, (S, faces) = median_time(sweep_faces, repeats=3)
     progress(f"200 edges: sweep + faces {t_sweep:.3f} s")
-    t_shell, shell = median_time(lambda: P.to_shape(S, "shell"), repeats=1)
-    progress(f"200 edges: sewing {t_shell:.3f} s")
+    t_shell, shell = median_time(lambda: P.to_shape(S, "shell"), repeats=3)
+    progress(f"200 edges: shared-edge shell {t_shell:.3f} s")
+    t_sew, _ = median_time(lambda: P._sewn_shape(faces, "shell", 10.0, 1e-7), repeats=1)
+    progress(f"200 edges: sewing (the old route) {t_sew:.3f} s")
     ref = exact_grid(M, curves, (-1, 2), n=9)
     size = np.linalg.norm(np.ptp(ref, axis=0))
     dev, k = 0.0, 0
@@ -254,16 +361,29 @@ def main():
                  "ours: convert + sweep + 200 faces",
                  f"{(t_conv + t_sweep) * 1e3:.1f}", fmt_dev(dev / size),
                  str(sum(pole_count(f) for f in faces))))
-    rows.append(("200-edge profile, Darboux, t in [-1, 2]", "ours: + sew into one shell",
+    rows.append(("200-edge profile, Darboux, t in [-1, 2]",
+                 "ours: + one shell from shared edges (checked)",
                  f"{(t_conv + t_sweep + t_shell) * 1e3:.1f}",
                  f"{len(shell.Shells) if shell.ShapeType == 'Compound' else 1} shell, "
                  f"{len(shell.Faces)} faces", "-"))
+    rows.append(("200-edge profile, Darboux, t in [-1, 2]",
+                 "old route: + sewShape into one shell", f"{(t_conv + t_sweep + t_sew) * 1e3:.1f}",
+                 "-", "-"))
     lo = bench_loft(M, wire, (-1, 2), 16, {"faces": faces, "ref": ref, "size": size})
     progress(f"200 edges: loft {lo}")
     rows.append(("200-edge profile, Darboux, t in [-1, 2]", "loft N=16",
                  "FAILED" if "failed" in lo else f"{lo['time'] * 1e3:.1f}",
                  lo.get("failed", fmt_dev(lo.get("dev", float("nan")))),
                  "-" if "failed" in lo else str(lo["poles"])))
+    return rows
+
+
+def main():
+    rows = []
+    for part, fn in (("core", core_rows), ("many", many_edge_rows),
+                     ("solid", polygon_solid_rows), ("large", large_input_rows)):
+        if part in PARTS:
+            rows += fn()
 
     header = ("| case | method | build time [ms] | max. rel. deviation | poles |\n"
               "|---|---|---:|---:|---:|\n")

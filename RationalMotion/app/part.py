@@ -573,7 +573,7 @@ def _cap_plane(P, W, surfs, comp, flip, row, size):
     u = t0 (row 0) or t1 (row -1), oriented so that the cap wire runs counterclockwise."""
     pts = np.concatenate([P[j][row] for j in comp])
     o = pts.mean(axis=0)
-    _, sv, vt = np.linalg.svd(pts - o)
+    _, sv, vt = np.linalg.svd(pts - o, full_matrices=False)
     x, nrm = vt[0], vt[2]
     dev = float(np.max(np.abs((pts - o) @ nrm)))
     if dev > 1e-9 * size:
