@@ -21,20 +21,29 @@ def _vec(v):
     return "(" + ", ".join(f"{float(x):.6g}" for x in v) + ")"
 
 
+def translation_curve(M, t_range):
+    """The origin's path v / (v0* xi) on t_range: M.split for a Motion, the origin's
+    trajectory for a spline motion (exact NURBS either way)."""
+    if hasattr(M, "split"):
+        return M.split(t_range)[1]
+    return M.trajectory((0, 0, 0), t_range)
+
+
 def split_text(obj):
     """Lines describing the split of the Motion object ``obj`` (seed 000 §4, eq. 22)."""
     from RationalMotion.decomposition import darboux_decomposition
     M = core_motion(obj)
     t0, t1 = float(obj.TStart), float(obj.TEnd)
+    piecewise = not hasattr(M, "split")          # a spline motion (KeyframeMotion)
     lines = [f"spherical part x -> U x / xi: order {2 * M.klass}, class {M.klass}, fixes the "
-             "origin"]
+             "origin" + (" (piecewise, like the spline motion)" if piecewise else "")]
     try:
-        _, curve = M.split((t0, t1))
+        curve = translation_curve(M, (t0, t1))
         lines.append(f"translation part v / (v0* xi) on t in [{t0:g}, {t1:g}]: exact "
                      f"rational B-spline of degree {curve.degree}, {len(curve.poles)} poles")
     except ValueError as e:
         lines.append(f"translation part on t in [{t0:g}, {t1:g}]: {e}")
-    if (M.order, M.klass) == (2, 1):
+    if not piecewise and (M.order, M.klass) == (2, 1):
         D = darboux_decomposition(M)
         lines += [f"Darboux motion = planar elliptic motion about the axis {_vec(D.axis)}",
                   f"  + harmonic axial oscillation z = {D.offset:.6g} + {D.amplitude:.6g} "
@@ -94,7 +103,7 @@ class ClassifyPanel(common.TaskPanel):
         from RationalMotion.app import part
         t0, t1 = float(obj.TStart), float(obj.TEnd)
         try:
-            _, curve = core_motion(obj).split((t0, t1))
+            curve = translation_curve(core_motion(obj), (t0, t1))
         except ValueError as e:
             common.message(f"{obj.Label}: {e}", "warning")
             return None

@@ -133,6 +133,30 @@ class RecognizeGui(GuiHarness, unittest.TestCase):
         self.assertEqual(len(self.doc.Objects), n)
         self.assertTrue(any(lvl == "warning" for lvl, _ in self.common.MESSAGES))
 
+    def test_31_classify_split_of_a_spline_motion(self):
+        """A KeyframeMotion (spline motion): the panel says the spherical part is piecewise
+        and draws the origin's trajectory."""
+        from RationalMotion import app
+        if not hasattr(app.make, "make_keyframe_motion"):
+            self.fail("app.make.make_keyframe_motion is missing")
+        V, Rot = FreeCAD.Vector, FreeCAD.Rotation
+        pls = [FreeCAD.Placement(V(0, 0, 0), Rot()),
+               FreeCAD.Placement(V(2, 1, 0), Rot(V(0, 0, 1), 60)),
+               FreeCAD.Placement(V(4, 0, 1), Rot(V(0, 1, 1), 120))]
+        k = app.make.make_keyframe_motion(self.doc, pls)
+        self.assertTrue(str(k.Status).startswith("OK"), k.Status)
+        self.run_command("RationalMotion_Classify", k)
+        p = self.panel()
+        self.assertIn("piecewise", "\n".join(p.split_lines))
+        n = len(self.doc.Objects)
+        p.form.drawTranslationButton.click()
+        process()
+        self.assertNoUnexpected()
+        self.assertEqual(len(self.doc.Objects), n + 1)
+        edge = self.doc.Objects[-1].Shape.Edges[0]
+        for pl, t in zip((pls[0], pls[-1]), (k.TStart, k.TEnd)):
+            self.assertLess((edge.valueAt(t) - k.FixedFrame.multVec(pl.Base)).Length, 1e-7)
+
 
 if __name__ == "__main__":
     unittest.main()
