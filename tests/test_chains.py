@@ -680,3 +680,28 @@ def test_circle_polodes_are_the_exact_circle_chain():
     assert a.rates_exact == b.rates_exact == (Fraction(-1),) and a.degree == 6
     phi = np.linspace(0, 6, 13)
     assert np.abs(a.envelope(phi) - b.envelope(phi)).max() < 1e-14
+
+
+def test_complex_angle_sets_give_exact_real_curves():
+    """What the Evolutoid object draws: the solver's c = 1 angles (complex, in conjugate
+    pairs) give a real chain whose exact rational curve is S e^{ia} K0 + w (checked on the
+    NURBS points by a least-squares fit), and the astroid's pair +-(i/2) log 3 a point."""
+    c = Chain([(1, -1, 0), (0.4, 4, 1.0)])
+    res = similar_evolutoids(c, 1.0)
+    assert any(abs(b.imag) > 1e-3 for b in res.betas)
+    assert all(any(abs(b.conjugate() - o) < 1e-9 for o in res.betas) for b in res.betas)
+    K = iterated_evolutoid(c, list(res.betas))
+    assert K.is_real and K.degree == c.degree
+    cv = K.envelope_curve()
+    phi = np.linspace(0, 2 * math.pi, 40, endpoint=False)
+    pts = np.asarray(cv.evaluate(K.curve_parameter(phi + res.angle.real)))[:, :2]
+    za, zb = pts[:, 0] + 1j * pts[:, 1], c.envelope(phi) @ np.array([1, 1j])
+    M = np.stack([zb, np.ones_like(zb)], -1)
+    sol = np.linalg.lstsq(M, za, rcond=None)[0]
+    assert np.abs(M @ sol - za).max() < 1e-9 * np.abs(za).max()
+    assert abs(sol[0] - res.S * cmath.exp(1j * res.angle)) < 1e-9 * abs(res.S)
+    b = 0.5j * math.log(3)
+    P = iterated_evolutoid(Chain([(1, -1, 0)]), [b, -b])
+    assert np.abs(P.envelope(np.linspace(0, 7, 50))).max() < 1e-12      # the centre
+    with pytest.raises(ValueError, match="single point"):
+        P.envelope_curve()

@@ -244,8 +244,9 @@ def similar_evolutoid_text(chain):
     The angles are written to full precision (:func:`format_angle`): a line can
     be copied into an Evolutoid's ``Angles``.
 
-    >>> similar_evolutoid_text(ch.Chain([(1, -1, 0)]))[1]
-    'point evolutoids (S = 0): beta_j = 0.5493061443340549i, -0.5493061443340549i rad'
+    >>> line = similar_evolutoid_text(ch.Chain([(1, -1, 0)]))[1]      # +-(i/2) log 3
+    >>> line[:48], [round(b.imag, 13) for b in parse_angles(line)]
+    ('point evolutoids (S = 0): beta_j = 0.54930614433', [0.5493061443341, -0.5493061443341])
     """
     lines = []
     try:

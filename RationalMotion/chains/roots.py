@@ -338,7 +338,8 @@ class EvolutoidSimilarity(NamedTuple):
                 Pk = Pk[1:] * np.arange(1, len(Pk))
             for v in range(mult):
                 g = sum(math.comb(v, k) * derivs[k] * (-B) ** (v - k) for k in range(v + 1))
-                F = g * cmath.exp(-mu * B) - self.S * (-self.angle) ** v * cmath.exp(-mu * self.angle)
+                F = g * cmath.exp(-mu * B) \
+                    - self.S * (-self.angle) ** v * cmath.exp(-mu * self.angle)
                 worst = max(worst, float(abs(F)) / max(abs(self.S), 1.0))
         return worst
 

@@ -1,4 +1,4 @@
-"""The pole plan of n systems: relative poles, circles, target points, four-poles (seed 002 §3-6)."""
+"""The pole plan of n systems: poles, circles, target points, four-poles (seed 002 §3-6)."""
 from __future__ import annotations
 
 import cmath

@@ -106,7 +106,7 @@ class SpiralMotion:
         pole itself (a point).
 
         >>> L = SpiralMotion(0.2 + 1j, 0).spiral(1, (0, 1), 3)
-        >>> bool(abs(abs(L[-1]) - math.exp(0.2)) < 1e-15)    # |z - p| grows like e^{rho cos(sigma) s}
+        >>> bool(abs(abs(L[-1]) - math.exp(0.2)) < 1e-15)    # |z - p| ~ e^{rho cos(sigma) s}
         True
         """
         s0, s1 = self.default_range() if s_range is None else (float(v) for v in s_range)

@@ -312,6 +312,46 @@ class EvolutoidPanel(_DocumentPanel):
         f.iterationsSpin.setValue(max(1, obj.Iterations))
         f.betaSpin.valueChanged.connect(self.on_angle)
         f.iterationsSpin.valueChanged.connect(self.on_angle)
+        self._add_angles_edit(obj)
+        self.update_state()
+
+    def _add_angles_edit(self, obj):
+        """A line for an angle set (complex pairs allowed), added below the .ui widgets."""
+        f = self.form
+        f.anglesEdit = QtGui.QLineEdit()
+        f.anglesEdit.setPlaceholderText("empty: Beta, n times")
+        f.anglesEdit.setToolTip("Angles beta_1..beta_n in radians, complex in conjugate pairs "
+                                "(e.g. 0.549306i, -0.549306i), or a line copied from the "
+                                "chain envelope's similar-evolutoid angles")
+        f.anglesEdit.setText(str(getattr(obj, "Angles", "") or ""))
+        label = QtGui.QLabel("Angles (rad)")
+        lay = f.layout()
+        if isinstance(lay, QtGui.QFormLayout):
+            lay.addRow(label, f.anglesEdit)
+        elif isinstance(lay, QtGui.QGridLayout):
+            row = lay.rowCount()
+            lay.addWidget(label, row, 0)
+            lay.addWidget(f.anglesEdit, row, 1, 1, max(1, lay.columnCount() - 1))
+        else:
+            lay.addWidget(label)
+            lay.addWidget(f.anglesEdit)
+        f.anglesEdit.textChanged.connect(self.on_angles)
+        self._spins_follow_angles()
+
+    def _spins_follow_angles(self):
+        f = self.form
+        own = not f.anglesEdit.text().strip()
+        f.betaSpin.setEnabled(own)
+        f.iterationsSpin.setEnabled(own)
+
+    @_guarded("Changing the angles")
+    def on_angles(self, *_):
+        if not _doc_alive(self.doc):
+            return
+        if "Angles" in self.obj.PropertiesList:
+            self.obj.Angles = self.form.anglesEdit.text()
+        self._spins_follow_angles()
+        self.doc.recompute()
         self.update_state()
 
     @_guarded("Changing beta")

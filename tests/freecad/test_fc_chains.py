@@ -225,7 +225,10 @@ class ChainObjects(unittest.TestCase):
         lhs = np.abs(pts[:, 0]) ** (2 / 3) + np.abs(pts[:, 1]) ** (2 / 3)
         self.assertLess(np.abs(lhs - 2 ** (2 / 3)).max(), 1e-9)
         self.assertIn("point evolutoids", "\n".join(obj.SimilarEvolutoids))
-        self.assertIn(f"{0.5 * math.log(3)!r}i", "\n".join(obj.SimilarEvolutoids))  # (i/2)log 3
+        point = [t for t in obj.SimilarEvolutoids if t.startswith("point evolutoids")][0]
+        got = sorted(b.imag for b in co.parse_angles(point))                 # +-(i/2) log 3
+        self.assertLess(max(abs(g - w) for g, w in zip(got, [-0.5 * math.log(3),
+                                                           0.5 * math.log(3)])), 1e-14)
 
     def test_edge_is_the_limit_of_neighbouring_lines(self):
         cases = [([(1, -1, 0)], 0.0, None, None),

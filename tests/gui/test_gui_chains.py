@@ -169,9 +169,24 @@ class ChainGui(GuiHarness, unittest.TestCase):
         c = ev.Shape.Edges[0].Curve
         got = np.array([tuple(c.value(float(x)))[:2] for x in u])
         self.assertLess(np.abs(got - K.envelope(phi + math.pi / 2)).max(), 1e-9)
+        # an angle set from SimilarEvolutoids: the astroid's point pair +-(i/2) log 3
+        line = [t for t in env.SimilarEvolutoids if t.startswith("point evolutoids")][0]
+        f.anglesEdit.setText(line)
+        process()
+        self.assertEqual(ev.Status, "OK", ev.Status)
+        self.assertFalse(f.betaSpin.isEnabled())
+        self.assertEqual((len(ev.Shape.Vertexes), len(ev.Shape.Edges)), (1, 0))
+        self.assertLess(ev.Shape.Vertexes[0].Point.Length, 1e-12)
+        f.anglesEdit.setText("0.3i")                        # no conjugate: said in red
+        process()
+        self.assertIn("conjugat", f.statusLabel.text())
+        f.anglesEdit.setText("")
+        process()
+        self.assertTrue(f.betaSpin.isEnabled())
         f.betaSpin.setValue(90.0)
         f.iterationsSpin.setValue(1)
         process()
+        self.assertEqual(ev.Status, "OK", ev.Status)
         self.assertTrue(p.accept())
         self.assertEqual(len(self.doc.UndoNames), n_undo + 1)
         self.assertEqual(self.doc.UndoNames[0], "Create evolutoid")
