@@ -207,7 +207,12 @@ def check_t_range(t0, t1, what="the t-range"):
 
 
 def check_degree(degree, what):
-    """ValueError when ``degree`` exceeds OCC's B-spline limit (25), before any work."""
+    """ValueError when ``degree`` exceeds OCC's B-spline limit (25), before any work.
+
+    The surface of a motion of order m has degree m in t (Folgerung 8, seed 000).
+
+    >>> check_degree(25, "a motion of order 25")          # OCC's limit: accepted
+    """
     if degree > OCC_MAX_DEGREE:
         raise ValueError(f"{what} has degree {degree}; OCC's B-splines allow at most "
                          f"{OCC_MAX_DEGREE}: choose a motion "
