@@ -57,6 +57,16 @@ frequency of the link in ``h``.
   ``r sin d`` to ``h``, exactly like ``offset``.  Root ``zeta = 0``.
 * ``w = 0`` or ``w = 2`` (``nu = -1, +1``) only translate the envelope:
   ``rho = h + h''`` does not see them, so they give no root.
+* Lines and logarithmic spirals as polodes (the table after eq. 4):
+  :meth:`Chain.from_polodes`.  A link vector ``P(phi) e^{kappa phi}``
+  (polynomial ``P``, complex ``kappa``) adds ``p(phi) e^{mu phi}`` + conjugate
+  to ``h`` (``mu = kappa - i``); a term of ``rho`` of degree ``h`` gives the
+  root ``c mu`` of multiplicity ``h + 1``.  The common cycloid (a circle
+  on a line) is ``P = r (i - phi)``, ``kappa = 0``.
+
+Modules: :mod:`.chain` (the chain and its envelope), :mod:`.curves`
+(evolutoids of planar curves), :mod:`.similarity` (the matcher),
+:mod:`.roots` (characteristic roots, systems 8 and 9, the beta solver).
 
 Theory: evolutoids similar to K0 (eqs. 4-9)
 -------------------------------------------
