@@ -49,7 +49,7 @@ def _finite_array(x, what, shape_tail=None, ndim=None):
     if shape_tail is not None and a.shape[-len(shape_tail):] != tuple(shape_tail):
         raise ValueError(f"{what}: expected shape (..., {', '.join(map(str, shape_tail))}), "
                          f"got {a.shape}")
-    if not np.all(np.isfinite(a)):
+    if not np.isfinite(a).all():
         raise ValueError(f"{what}: contains NaN or inf; give finite numbers")
     return a
 
@@ -96,9 +96,9 @@ def _check_knots(knots, degree, n, what):
     if len(k) != n + degree + 1:
         raise ValueError(f"{what}: {n} poles of degree {degree} need {n + degree + 1} knots "
                          f"(a full knot vector), got {len(k)}")
-    if np.any(np.diff(k) < 0):
+    if (k[1:] < k[:-1]).any():
         raise ValueError(f"{what}: knots must be non-decreasing, got {k.tolist()}")
-    if not (np.all(k[:degree + 1] == k[0]) and np.all(k[-degree - 1:] == k[-1])):
+    if not ((k[:degree + 1] == k[0]).all() and (k[-degree - 1:] == k[-1]).all()):
         raise ValueError(f"{what}: the knot vector must be clamped (first and last knot "
                          f"repeated degree+1 = {degree + 1} times); make a periodic spline "
                          "non-periodic first")
@@ -177,7 +177,7 @@ class NurbsCurve:
             W = _finite_array(weights, "NurbsCurve weights", ndim=1)
             if len(W) != len(P):
                 raise ValueError(f"NurbsCurve: {len(P)} poles but {len(W)} weights")
-            if np.any(W <= 0):
+            if (W <= 0).any():
                 raise ValueError(f"NurbsCurve: weights must be > 0, got min {W.min()}")
         self.knots = _check_knots(knots, self.degree, len(P), "NurbsCurve")
         self.poles = P
@@ -203,7 +203,7 @@ class NurbsCurve:
         ua = _finite_array(u, "NurbsCurve.evaluate u")
         lo, hi = self.domain
         span = hi - lo
-        if np.any(ua < lo - 1e-12 * span) or np.any(ua > hi + 1e-12 * span):
+        if (ua < lo - 1e-12 * span).any() or (ua > hi + 1e-12 * span).any():
             raise ValueError(f"NurbsCurve.evaluate: u outside the domain [{lo}, {hi}]")
         sp, N = basis_functions(self.knots, self.degree, ua.ravel())
         idx = sp[:, None] - self.degree + np.arange(self.degree + 1)
@@ -240,7 +240,7 @@ class NurbsSurface:
             W = _finite_array(weights, "NurbsSurface weights", ndim=2)
             if W.shape != (nu, nv):
                 raise ValueError(f"NurbsSurface: poles {P.shape[:2]} but weights {W.shape}")
-            if np.any(W <= 0):
+            if (W <= 0).any():
                 raise ValueError(f"NurbsSurface: weights must be > 0, got min {W.min()}")
         self.knots_u = _check_knots(knots_u, self.degree_u, nu, "NurbsSurface (u)")
         self.knots_v = _check_knots(knots_v, self.degree_v, nv, "NurbsSurface (v)")

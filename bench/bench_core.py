@@ -68,6 +68,16 @@ def bench_construction():
     return rows
 
 
+def best_time(fn, repeat=31):
+    """Best of ``repeat`` runs (as timeit reports; the machine's other load only adds)."""
+    ts = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        ts.append(time.perf_counter() - t0)
+    return min(ts)
+
+
 def _float_motion(M):
     c = M.coefficients()
     fl = lambda p: [float(x) for x in p]                 # noqa: E731
@@ -88,10 +98,10 @@ def bench_fast_path(repeat=31):
         def fresh(motion, r):
             motion.__dict__.pop("_bezier_cache", None)
             rm.sweep(motion, circle, t_range=r)
-        tf = median_time(lambda: fresh(Mf, trf), repeat)
-        tw = median_time(lambda: rm.sweep(Mf, circle, t_range=trf), repeat)
-        te = median_time(lambda: fresh(M, tr), max(5, repeat // 4))
-        tc = median_time(lambda: _float_motion(M), repeat)
+        tf = best_time(lambda: fresh(Mf, trf), repeat)
+        tw = best_time(lambda: rm.sweep(Mf, circle, t_range=trf), repeat)
+        te = best_time(lambda: fresh(M, tr), max(5, repeat // 4))
+        tc = best_time(lambda: _float_motion(M), repeat)
         rows.append((name, tf, tw, te, tc))
     return rows
 
@@ -122,7 +132,7 @@ def bench_import(repeat=7):
 
 
 def main():
-    print("## Float fast path (issue 11), core `rm.sweep` of a circle\n")
+    print("## Float fast path (issue 11), core `rm.sweep` of a circle (best of 31)\n")
     print("| case | float, fresh [ms] | float, cached [ms] | exact, fresh [ms] "
           "| float Motion() [ms] |")
     print("|---|---:|---:|---:|---:|")

@@ -6,11 +6,11 @@ Darboux motion x circle sketch, t in [-1, 2].  Printed, in one process:
 - ``import RationalMotion`` + ``RationalMotion.app`` (numpy was imported before, as
   FreeCAD's own modules do);
 - the first ``make_motion`` + ``make_sweep`` + recompute (the user's first surface);
-- a Part Loft through 16 sections of the same sketch placed by the same motion (App::Link
-  with LinkPlacement = pose(t_i)), created and recomputed in the same process;
+- ``Part.makeLoft`` through 16 copies of the same sketch wire placed by the same motion
+  (pose(t_i)), in the same process;
 - whether sympy is in ``sys.modules`` afterwards;
-- the warm rebuild after a sketch change: MotionSurface recompute vs Loft recompute
-  (median of 7).
+- the warm rebuild after a sketch change: MotionSurface recompute vs the 16-section loft
+  rebuilt from the changed sketch (median of 7).
 """
 import math
 import os
@@ -44,20 +44,16 @@ def circle_sketch(doc):
     return sk
 
 
-def loft_of(doc, sketch, motion_obj):
-    links = []
+def loft16(sketch, motion_obj):
+    """``Part.makeLoft`` through 16 copies of the sketch's wire placed by the motion."""
+    wires = []
     for i in range(SECTIONS):
         t = T_RANGE[0] + (T_RANGE[1] - T_RANGE[0]) * i / (SECTIONS - 1)
-        ln = doc.addObject("App::Link", f"{sketch.Name}_at{i}")
-        ln.LinkedObject = sketch
-        ln.LinkPlacement = motion_obj.Proxy.pose(motion_obj, t)
-        links.append(ln)
-    loft = doc.addObject("Part::Loft", "Loft16")
-    loft.Sections = links
-    loft.Solid = False
-    loft.Ruled = False
-    doc.recompute()
-    return loft
+        pose = motion_obj.Proxy.pose(motion_obj, t).toMatrix()
+        # transformGeometry: the moved circles as new curves (a located copy of the
+        # sketch's periodic edge makes BRepFill report "profiles are inconsistent")
+        wires.append(Part.Wire(sketch.Shape.copy().transformGeometry(pose).Edges))
+    return Part.makeLoft(wires, False, False)
 
 
 def main():
@@ -76,9 +72,9 @@ def main():
     assert surf.Status == "OK", surf.Status
     assert surf.Shape.isValid()
     t0 = time.perf_counter()
-    loft = loft_of(doc, sk, motion)
+    loft = loft16(sk, motion)
     t_loft = time.perf_counter() - t0
-    assert not loft.Shape.isNull()
+    assert loft.isValid()
     sympy_after = "sympy" in sys.modules
     warm_s, warm_l = [], []
     for r in range(7):
@@ -88,7 +84,7 @@ def main():
         surf.recompute()
         warm_s.append(time.perf_counter() - t0)
         t0 = time.perf_counter()
-        loft.recompute()
+        loft = loft16(sk, motion)
         warm_l.append(time.perf_counter() - t0)
         doc.recompute()
     assert surf.Status == "OK"
