@@ -1377,13 +1377,26 @@ class SplineMotion:
         br = self.params if exact else [float(x) for x in self.params]
         brf = np.array([float(x) for x in self.params])
         kn = knots if exact else [float(x) for x in knots]
-        out = []
+        knf = np.array([float(x) for x in knots])
+        pidx = []
         for j in range(ncp):
             # an interval [k_l, k_{l+1}] of the support (j <= l <= j + m), non-empty
-            cands = [l for l in range(j, j + m + 1) if float(kn[l]) < float(kn[l + 1])]
+            cands = [l for l in range(j, j + m + 1) if knf[l] < knf[l + 1]]
             l = cands[len(cands) // 2]
-            mid = (float(kn[l]) + float(kn[l + 1])) / 2
-            p = int(np.clip(np.searchsorted(brf, mid, side="right") - 1, 0, len(brf) - 2))
+            mid = (knf[l] + knf[l + 1]) / 2
+            pidx.append(int(np.clip(np.searchsorted(brf, mid, side="right") - 1, 0,
+                                    len(brf) - 2)))
+        if not exact:
+            pi = np.array(pidx)
+            t0 = brf[pi]
+            h = brf[pi + 1] - t0
+            C = self._Bf[pi]                                    # (ncp, m+1, 4, 4)
+            for i in range(1, m + 1):
+                s = ((knf[np.arange(ncp) + i] - t0) / h)[:, None, None, None]
+                C = C[:, :-1] * (1 - s) + C[:, 1:] * s
+            return list(C[:, 0])
+        out = []
+        for j, p in enumerate(pidx):
             t0, h = br[p], br[p + 1] - br[p]
             args = [(kn[j + i] - t0) / h for i in range(1, m + 1)]
             c = [B[p, i] for i in range(m + 1)]

@@ -64,7 +64,7 @@ def _fit(n, tau):
     """Odd P (monomial coefficients, degree n) with P(tau) = (1 + tau^2) atan(tau),
     near-minimax for max |P/(1+t^2) - atan t| on [-tau, tau]; and its sampled error."""
     J = (n - 1) // 2
-    x = np.cos(np.linspace(0, math.pi / 2, 240))[::-1]          # [0, 1], dense at 1
+    x = np.cos(np.linspace(0, math.pi / 2, 200))[::-1]          # [0, 1], dense at 1
     t = tau * x
     f = np.arctan(t)
     w = 1 / (1 + t * t)
@@ -75,7 +75,7 @@ def _fit(n, tau):
     fend = (1 + tau * tau) * math.atan(tau)
     lam = np.full(len(x), 1.0 / len(x))
     coef = None
-    for _ in range(40):
+    for _ in range(30):
         G = A.T @ (A * lam[:, None])
         rhs = A.T @ (lam * f)
         K = np.zeros((J + 2, J + 2))
@@ -157,7 +157,9 @@ def _certified(n, tau, target, pieces=16):
     coefficients of Q = P(c+u) - xi(c+u) T(u) and W = xi(c+u) on [-rho, rho].
     """
     mono, _ = _fit(n, tau)
-    tf = Fraction(tau)
+    # cover [0, tau'] with tau' >= tau of small denominator (a bound on a larger
+    # interval is a bound): short Fractions keep the exact arithmetic fast
+    tf = Fraction(math.ceil(tau * 2 ** 20), 2 ** 20)
     rho = tf / (2 * pieces)
     K = 1
     while float(rho) ** (K + 1) / (K + 1) > 1e-4 * target:
@@ -188,20 +190,48 @@ def _certified(n, tau, target, pieces=16):
 
 
 def _max_angle(n, target):
-    """Largest segment angle (<= 120 deg) whose sampled normalized error <= target
-    (bisection in log(angle), 1 %)."""
-    if _fit(n, math.tan(_MAX_ANGLE / 4))[1] <= target:
-        return _MAX_ANGLE
-    lo, hi = math.log(1e-4), math.log(_MAX_ANGLE)
-    if _fit(n, math.tan(1e-4 / 4))[1] > target:
+    """Largest segment angle (<= 120 deg) whose sampled normalized error <= target.
+
+    The error grows like a power of the angle: secant steps in log-log, then
+    2 % steps down until the sampled error is below the target.
+    """
+    a1 = _MAX_ANGLE
+    e1 = _fit(n, math.tan(a1 / 4))[1]
+    if e1 <= target:
+        return a1
+    a2 = a1 * (target / e1) ** (1 / (n + 3))
+    e2 = _fit(n, math.tan(a2 / 4))[1]
+    for _ in range(3):
+        if e2 <= 0 or e1 <= 0 or a1 == a2:
+            break
+        slope = math.log(e1 / e2) / math.log(a1 / a2)
+        if not slope > 0:
+            break
+        a3 = a2 * (target / e2) ** (1 / slope)
+        a1, e1 = a2, e2
+        a2, e2 = a3, _fit(n, math.tan(a3 / 4))[1]
+        if abs(e2 / target - 1) < 0.02:
+            break
+    a = min(a2, _MAX_ANGLE)
+    hi = None
+    for _ in range(200):
+        if _fit(n, math.tan(a / 4))[1] <= target:
+            break
+        hi = a
+        a *= 0.97
+    else:
         return 0.0
-    while hi - lo > 0.01:
-        mid = (lo + hi) / 2
-        if _fit(n, math.tan(math.exp(mid) / 4))[1] <= target:
-            lo = mid
+    if hi is None:                        # a good angle; look a little further up
+        hi = min(a * 1.03, _MAX_ANGLE)
+        if _fit(n, math.tan(hi / 4))[1] <= target:
+            return hi
+    while hi - a > 2e-3 * a:              # bisection between good a and bad hi
+        mid = (a + hi) / 2
+        if _fit(n, math.tan(mid / 4))[1] <= target:
+            a = mid
         else:
             hi = mid
-    return math.exp(lo)
+    return a
 
 
 def segment_table(pitch, total_angle, tol, certify=True):
@@ -215,7 +245,10 @@ def segment_table(pitch, total_angle, tol, certify=True):
     scale = h * total_angle / (2 * math.pi) + h
     target = (tol - 2 * _EPS * scale) * math.pi / h          # normalized (h/pi = 1)
     rows = []
+    best = math.inf
     for n in _DEGREES:
+        if not certify and math.ceil(total_angle / _MAX_ANGLE * (1 - 1e-12)) * n + 1 > best:
+            continue                      # cannot beat the best row even at 120 degrees
         amax = _max_angle(n, target)
         if amax <= 0:
             continue
@@ -232,6 +265,7 @@ def segment_table(pitch, total_angle, tol, certify=True):
             S += max(1, S // 50)
         rows.append(dict(degree=n, segments=S, segment_angle=alpha, u_poles=S * n + 1,
                          bound=b, tau=tau))
+        best = min(best, S * n + 1)
     return rows
 
 
