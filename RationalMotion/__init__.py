@@ -27,6 +27,7 @@ _LAZY = {
     "spherical": ("spherical", None),
     "chains": ("chains", None),
     "equiform": ("equiform", None),
+    "design": ("design", None),
     "algebra": ("algebra", None),
     "recognize": ("recognition", "recognize"),
     "recognition": ("recognition", None),
