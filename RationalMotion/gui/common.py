@@ -59,6 +59,10 @@ def guarded(where):
     """Decorator: exceptions become a message, never a traceback in FreeCAD."""
     def wrap(fn):
         def inner(*args, **kwargs):
+            panel = args[0] if args else None
+            if isinstance(panel, TaskPanel) and getattr(panel, "obj", None) is not None \
+                    and not panel.obj_alive():
+                return None     # a late signal or timer: the panel's object is gone
             try:
                 return fn(*args, **kwargs)
             except Exception:
@@ -196,6 +200,15 @@ class TaskPanel:
         except Exception:
             return False
 
+    def obj_alive(self):
+        """False once the panel's object is gone (deleted, undone, its document closed)."""
+        obj = getattr(self, "obj", None)
+        try:
+            return self.doc_alive() and obj is not None and \
+                self.doc.getObject(obj.Name) is not None
+        except Exception:
+            return False
+
     def open_transaction(self):
         if self.doc_alive() and not self._open:
             self.doc.openTransaction(self.transaction_name)
@@ -233,6 +246,12 @@ class TaskPanel:
             self._open = False
             self.close()
             return True
+        if getattr(self, "obj", None) is not None and not self.obj_alive():
+            message("the object of this panel was deleted (undo or delete) while the "
+                    "panel was open; nothing to apply", "warning")
+            self.abort()
+            self.close()
+            return True
         try:
             ok = self.do_accept()
         except Exception:
@@ -251,11 +270,17 @@ class TaskPanel:
             self._open = False
             self.close()
             return True
+        alive = getattr(self, "obj", None) is not None and self.obj_alive()
         try:
-            self.do_reject()
+            if alive or getattr(self, "obj", None) is None:
+                self.do_reject()
         except Exception:
             report_unexpected(self.transaction_name)
         self.abort()
+        if getattr(self, "created", False) and self.obj_alive():
+            # an undo or redo inside the panel's transaction may have committed it:
+            # Cancel still means "no new object"
+            self.doc.removeObject(self.obj.Name)
         self.close()
         if self.doc is not None:
             self.doc.recompute()

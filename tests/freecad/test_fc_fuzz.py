@@ -656,7 +656,7 @@ def summarize(seed, first, count, results, hangs, crashes):
         "hangs": hangs, "crashes": [c[0] for c in crashes],
         "surfaces_valid": sum(r.get("surfaces_ok", 0) for r in rs),
         "surfaces_invalid_with_reason": sum(r.get("surfaces_invalid", 0) for r in rs),
-        "kernel_failures_translated": sum(r.get("kernel_translated", 0) for r in rs),
+        "kernel_failures_translated": sum(1 for r in rs if r.get("kernel_translated")),
         "faces_checked_exact": sum(r.get("checked_faces", 0) for r in rs),
         "failures": failures, "known": known,
         "cases_with_failures": sorted({i for i, _, _ in failures}),
@@ -675,7 +675,7 @@ class RandomDocuments(unittest.TestCase):
         print(f"\nfuzz seed {s['seed']}: {s['cases']} cases, {s['finished']} finished, "
               f"{s['surfaces_valid']} valid surfaces ({s['faces_checked_exact']} faces exact "
               f"to {RTOL:g}), {s['surfaces_invalid_with_reason']} invalid with a reason "
-              f"({s['kernel_failures_translated']} translated kernel failures), "
+              f"({s['kernel_failures_translated']} cases with a translated kernel failure), "
               f"{len(s['failures'])} failures, {len(s['known'])} known issues, "
               f"hangs {s['hangs']}")
         for i, k, text in s["known"]:
