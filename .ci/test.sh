@@ -111,7 +111,7 @@ record() {  # record PART PASSED FAILED OK(0/1) NOTE   (skipped: $S)
     else
         SUMMARY+=("ok    $line${note:+  ($note)}")
     fi
-    echo "$part: $p passed, $f failed, $s skipped${note:+  ($note)}"
+    printf '\n%s\n' "$part: $p passed, $f failed, $s skipped${note:+  ($note)}"
     S=0
 }
 

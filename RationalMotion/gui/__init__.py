@@ -38,5 +38,8 @@ if FreeCAD.GuiUp:
     def add_preference_page():
         """Edit > Preferences > Rational Motion (resources/ui/preferences.ui)."""
         import os
+        # FreeCAD 1.x shows the group with the icon "preferences-rational_motion" (else it
+        # reports "Cannot find icon"): icons/preferences-rational_motion.svg
+        FreeCADGui.addIconPath(common.ICON_DIR)
         FreeCADGui.addPreferencePage(os.path.join(common.UI_DIR, "preferences.ui"),
                                      "Rational Motion")

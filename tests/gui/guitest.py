@@ -41,10 +41,11 @@ def report_text():
 
 def without_runner_reports(text):
     """The Report view text without the test runner's own reports of a failing test
-    ("=====" / "ERROR: test_x" / traceback, up to the next time-stamped line): FreeCAD 1.0
-    shows them there as they happen; they fail their own test, not the product's output."""
-    return re.sub(r"={40,}\n(?:ERROR|FAIL|FAILED): test.*?(?=\n\d\d:\d\d:\d\d  |\Z)", "", text,
-                  flags=re.S)
+    ("=====", "ERROR: test_x (...)" or "FAILED: test_x (...)", the traceback, up to the next
+    time-stamped line): FreeCAD 1.0 shows them there as they happen; they fail their own
+    test, not the product's output."""
+    return re.sub(r"(?:={40,}\n)?(?:ERROR|FAIL|FAILED): test\w* \(.*?(?=\n\d\d:\d\d:\d\d  |\Z)",
+                  "", text, flags=re.S)
 
 
 class GuiHarness:
@@ -165,3 +166,4 @@ class GuiHarness:
         self.assertNotIn("Traceback", text)
         self.assertNotIn("Exception", text)
         self.assertNotIn("eprecat", text)            # DeprecationWarning, "is deprecated"
+        self.assertNotIn("Cannot find icon", text)
