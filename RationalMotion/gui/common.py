@@ -300,7 +300,13 @@ def show_panel(make_panel):
             message("another task dialog is open; finish or cancel it first", "warning")
             return None
         current.reject()
-    panel = make_panel() if callable(make_panel) else make_panel
+    try:
+        panel = make_panel() if callable(make_panel) else make_panel
+    except ReferenceError:
+        # the selection named the new object of the panel just cancelled: it is gone
+        message("the selection named an object that was removed when the open panel was "
+                "cancelled; select again and rerun the command", "warning")
+        return None
     ACTIVE["panel"] = panel
     FreeCADGui.Control.showDialog(panel)
     return panel
