@@ -41,10 +41,11 @@ TEXTS = ["1, 2", "0", "-1", "1/2, 3", "0, 1, 1", "2.5", "abc", "", "1,,2", "nan"
 # printed and counted (KNOWN_SEEN), it does not fail the run.
 KNOWN_ISSUES = {
     "pending-transaction-after-cancel":
-        "after Cancel in a panel opened while another panel (Animate, ChainEnvelope) was "
-        "open, or after a document was closed with a panel open, doc.HasPendingTransaction "
-        "stays True: the next edit joins that transaction (seed 2026, sequences 7 and 15 "
-        "of RM_FUZZ_STEPS=40); not yet traced to its panel",
+        "after Cancel, doc.HasPendingTransaction stays True when the document was changed "
+        "outside the open panels before (the sketch deleted or Std_Redo while a panel was "
+        "open, a document closed with a panel open): the next edit joins that transaction. "
+        "Seen: RM_FUZZ_SEED=13 sequences 0 and 1 (default size), RM_FUZZ_SEED=2026 "
+        "sequences 7 and 15 (RM_FUZZ_STEPS=40); not yet traced to one panel",
 }
 KNOWN_SEEN = []
 
