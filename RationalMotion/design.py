@@ -53,6 +53,12 @@ _UNIT_DEN = 10 ** 6          # denominator bound of the rational near-unit quate
 # =============================================================================
 # poses
 def _number(x, what):
+    if isinstance(x, float):                       # the common case first (np.float64 too)
+        if x - x == 0:
+            return float(x)
+        raise ValueError(f"{what}: {x!r} is not finite (NaN or inf); give finite numbers")
+    if type(x) is int:
+        return x
     if isinstance(x, bool):
         raise ValueError(f"{what}: got the boolean {x!r}; give a number")
     if isinstance(x, np.generic):
