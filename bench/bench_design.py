@@ -40,7 +40,7 @@ from rational_linkages import MotionInterpolation, TransfMatrix
 poses = [np.array(p) for p in json.loads(sys.stdin.read())]
 T = [TransfMatrix.from_standard(p) for p in poses]
 times = []
-for _ in range(3):
+for _ in range(int(sys.argv[1]) if len(sys.argv) > 1 else 1):
     t0 = time.perf_counter()
     c = MotionInterpolation.interpolate(T)
     times.append(time.perf_counter() - t0)
@@ -138,11 +138,15 @@ def circle(r):
                       [1, s, 1, s, 1, s, 1, s, 1])
 
 
-def run_rl(poses):
+def run_rl(poses, reps=1, timeout=600):
     if not os.path.exists(RL_PYTHON):
         return None, f"skipped: {RL_PYTHON} absent (see the module docstring)"
-    p = subprocess.run([RL_PYTHON, "-c", RL_SCRIPT], input=json.dumps([q.tolist() for q in poses]),
-                       capture_output=True, text=True, timeout=900)
+    try:
+        p = subprocess.run([RL_PYTHON, "-c", RL_SCRIPT, str(reps)],
+                           input=json.dumps([q.tolist() for q in poses]),
+                           capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, f"did not finish in {timeout} s"
     if p.returncode != 0:
         return None, "failed: " + p.stderr.strip().splitlines()[-1]
     return json.loads(p.stdout.strip().splitlines()[-1]), ""
@@ -155,7 +159,7 @@ def main():
     print("|---|---|---|---|---|")
     for n in (3, 4):
         poses = random_poses(rng, n, identity_first=(n == 4))
-        res, msg = run_rl(poses)
+        res, msg = run_rl(poses, reps=3 if n == 3 else 1)
         if res is None:
             print(f"| {n} | rational-linkages 3.0.1 | {msg} | | |")
         else:
