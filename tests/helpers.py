@@ -161,6 +161,8 @@ def richardson_envelope(links, offset, phi, h=1e-3):
 #   <!-- test: continue -->      share the namespace of the previous Python block (any section)
 #   <!-- test: fresh -->         start a new namespace even inside a section
 #   <!-- test: skip REASON -->   do not run this block (a reason is required)
+# A block written as a doctest (its first line starts with ">>>") runs as one, outputs
+# checked (NORMALIZE_WHITESPACE, ELLIPSIS).
 # Statement checks: `print(...)  # TEXT` must print a prefix of TEXT (up to ":", ";",
 # "," or " ("), and `EXPR  # == OTHER` must be numerically equal to OTHER (1e-12).
 import re as _re
@@ -306,6 +308,8 @@ def run_doc_block(block, namespace):
     import io
     import traceback
     src = block.source
+    if src.lstrip().startswith(">>>"):
+        return _run_doctest_block(block, namespace)
     try:
         tree = ast.parse(src, filename=block.where)
     except SyntaxError as e:
@@ -353,3 +357,19 @@ def run_doc_block(block, namespace):
                                      f"says it equals {other} = {expected!r}")
         if is_print:
             print(buf.getvalue(), end="")
+
+
+def _run_doctest_block(block, namespace):
+    """A ``>>>`` block: run as a doctest in ``namespace``; AssertionError with the report."""
+    import doctest
+    import io
+    parser = doctest.DocTestParser()
+    test = parser.get_doctest(block.source, namespace, block.where, block.path, block.line - 1)
+    test.globs = namespace               # keep the shared namespace (not a copy)
+    out = io.StringIO()
+    runner = doctest.DocTestRunner(optionflags=doctest.NORMALIZE_WHITESPACE |
+                                   doctest.ELLIPSIS)
+    runner.run(test, out=out.write, clear_globs=False)
+    if runner.failures:
+        raise AssertionError(f"{block.path}:{block.line}: the doctest block fails as "
+                             f"written:\n{out.getvalue()}")
