@@ -187,6 +187,32 @@ class KeyframeGui(GuiHarness, unittest.TestCase):
         self.assertNoUnexpected()
         del coin
 
+    def test_03_classify_and_animate_a_keyframe_motion(self):
+        from RationalMotion.app import make
+        from RationalMotion.gui import classify_tool, animate_tool
+        lcs = self.lcs()
+        k = make.make_keyframe_motion(self.doc, lcs[:4])
+        self.run_command("RationalMotion_Classify", k)
+        p = self.panel()
+        self.assertIsInstance(p, classify_tool.ClassifyPanel)
+        text = "\n".join(p.lines)
+        self.assertIn("order m = 6, class k = 3", text)
+        self.assertIn("spline motion, 3 piece(s), C^2", text)
+        p.reject()
+        box = self.doc.addObject("Part::Box", "Box")
+        self.doc.recompute()
+        self.run_command("RationalMotion_Animate", box, k)
+        a = self.panel()
+        self.assertIsInstance(a, animate_tool.AnimatePanel)
+        t = k.Parameters[2]                       # at a keyframe the box sits on its pose
+        a.set_t(t)
+        process()
+        self.assertTrue(box.Placement.isSame(lcs[2].Placement, 1e-9)
+                        if hasattr(box.Placement, "isSame") else
+                        (box.Placement.Base - lcs[2].Placement.Base).Length < 1e-9)
+        a.reject()
+        self.assertNoUnexpected()
+
     def test_02_without_placement_and_cancel(self):
         lcs = self.lcs()
         group = self.doc.addObject("App::DocumentObjectGroup", "Group")
