@@ -90,7 +90,9 @@ def _matrix_bezier_pieces(motion, t_range, full):
             raise ValueError("full=True: the trajectories pass through a point at infinity "
                              f"at t = inf (deg v0* = {motion.v0.degree} < m - 2k = "
                              f"{m - 2 * motion.klass}); give a finite t_range instead")
-        rev = [[p.reversed(m).compose_affine(2, -1) for p in row] for row in B]
+        # s = 1/t = 2 - u, composed exactly: in floats the shift of a degree-m polynomial
+        # to u in [1, 3] cancels digits (9e-8 at m = 14); the pieces then convert exactly
+        rev = [[p.exact().reversed(m).compose_affine(2, -1) for p in row] for row in B]
         parts = [(B, (-1, 1)), (rev, (1, 3))]
     else:
         if t_range is None:

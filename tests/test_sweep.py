@@ -184,3 +184,27 @@ def test_straight_profile_warns_and_still_sweeps():
     with warnings.catch_warnings():
         warnings.simplefilter("error", StraightProfileWarning)
         rm.sweep(M, [PROFILES["line"], other], t_range=(0, 1))
+
+
+def test_full_sweep_of_a_high_order_float_motion_is_accurate_past_infinity():
+    """Regression (fuzzer, issue 13): the second patch of full=True (u in [1, 3],
+    t = 1/(2 - u)) lost 9e-8 at order 14 for float coefficients.  Checked against the
+    Fraction evaluation of B(t) p at the same t (an independent, exact route)."""
+    from fractions import Fraction
+    d = [[1], [0], [0], [0.1 * i for i in range(1, 9)]]
+    M = rm.Motion(d, [1], [[0, 6], [0, 9, -18, 11], [0, 0, 6, -5]])
+    assert M.order == 14
+    curve = profiles.ellipse(center=(0.3, -0.2, 0.1), a=1.5, b=0.7)
+    S = rm.sweep(M, curve, full=True)
+    Mx = rm.Motion([[Fraction(c) for c in p.coeffs] for p in M.d], M.v0.exact(),
+                   [p.exact() for p in M.v])
+    worst = 0.0
+    for u in (1.2, 1.9, 2.5, 2.9):
+        t = Fraction(1) / (2 - Fraction(u))
+        B = Mx.matrix(t, exact=True)
+        for v in np.linspace(*curve.domain, 7):
+            p = [1] + [Fraction(float(x)) for x in curve.evaluate(v)]
+            h = [sum(B[r][c] * p[c] for c in range(4)) for r in range(4)]
+            ref = np.array([float(h[i] / h[0]) for i in (1, 2, 3)])
+            worst = max(worst, np.abs(S.evaluate(u, v) - ref).max())
+    assert worst <= 1e-12 * max(1.0, np.abs(S.poles).max())

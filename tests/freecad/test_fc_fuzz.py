@@ -71,21 +71,8 @@ RAW_MARKERS = ("NCollection", "Standard_", "Unknown exception", "TopoDS", "BRep_
 
 # Known failures owned by other parts of the project: (name, what, predicate on a failure
 # text).  A matching failure is counted as known, printed, and does not fail the test.
-def _whole_float_second_patch(text):
-    """The core's full=True sweep (RationalMotion/sweep.py) of a motion with float
-    coefficients: the second patch, u in [1, 3] (t = 1/(2 - u)), loses accuracy at high
-    order - e.g. d = (1, 0, 0, 0.1 + 0.2 t + ... + 0.8 t^7), v0* = 1, v = (6t,
-    9t - 18t^2 + 11t^3, 6t^2 - 5t^3) (order 14): S(2.5, v) is off by 9e-8 against exact
-    rational arithmetic, while u in [-1, 1] is exact to 1e-15.  Owned by the core."""
-    import re
-    m = re.search(r"deviates from B\(t\)\.p\(v\) by \S+ = (\S+) of the model size at "
-                  r"\(u, v\) = \(([-\d.e]+), ", text)
-    return bool(m and "whole=True" in text and "exact=False" in text
-                and float(m.group(2)) > 1.0 and float(m.group(1)) < 1e-5)
-
-
-KNOWN_ISSUES = [("whole-float-second-patch", _whole_float_second_patch.__doc__,
-                 _whole_float_second_patch)]
+KNOWN_ISSUES = []      # (name, what, predicate); none today (whole-float-second-patch is
+                       # fixed in sweep.py and covered by tests/test_sweep.py)
 
 
 def known_issue(text):
