@@ -111,7 +111,7 @@ build_locked() {
     for d in "$DIR" "$tmp"; do                   # an old or half-built tree: throw it away
         [ -e "$d" ] || continue
         [ -z "$(mounted_under "$d")" ] || die "$d has mounts ($(mounted_under "$d" | tr '\n' ' ')); unmount them first"
-        echo "fc1: removing incomplete $d"
+        echo "fc1: removing the incomplete or outdated $d"
         rm -rf --one-file-system "$d" || die "cannot remove $d"
     done
     echo "fc1: debootstrap --variant=minbase $SUITE $tmp $mirror"
