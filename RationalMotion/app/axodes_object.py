@@ -6,8 +6,12 @@ bidegree ``(1, 2k - 2)``.  The fixed cone is shown in the fixed frame; the
 moving cone is carried by the motion to its position at ``Time``, where it
 touches the fixed cone along the instantaneous axis.
 """
-from .common import (ProxyBase, add_property, set_status, preferences, transform_surface,
-                     set_invalid, replace_shape, require_t_range, initial_t_range, STATUS_OK)
+from .preferences import preferences
+from .properties import add_property
+from .proxy import ProxyBase
+from .recompute import set_status, set_invalid, replace_shape, STATUS_OK
+from .t_range import require_t_range, initial_t_range
+from .transforms import transform_surface
 from .motion_object import core_motion, frame
 
 WHICH = ["both", "fixed", "moving"]

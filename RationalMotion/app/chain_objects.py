@@ -67,9 +67,11 @@ import numpy as np
 import FreeCAD
 
 from .. import chains as ch
-from .common import (ProxyBase, add_property, set_status, proxy_type, linked_shape,
-                     container_placement, transform_curve, set_invalid, replace_shape,
-                     STATUS_OK)
+from .properties import add_property
+from .proxy import ProxyBase, proxy_type
+from .recompute import set_status, set_invalid, replace_shape, STATUS_OK
+from .transforms import transform_curve
+from .links import linked_shape, container_placement
 from .make import transaction, VIEW_PROVIDERS
 # the link table and the jet fit live in their own modules; their names stay importable here
 from .chain_links import (parse_link, parse_links, format_links, chain_from_texts,  # noqa: F401

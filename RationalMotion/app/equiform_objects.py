@@ -49,8 +49,10 @@ import FreeCAD
 
 from .. import equiform as eq
 from . import coefficients as coef
-from .common import (ProxyBase, add_property, set_status, proxy_type, set_invalid,
-                     replace_shape, require_t_range, STATUS_OK)
+from .properties import add_property
+from .proxy import ProxyBase, proxy_type
+from .recompute import set_status, set_invalid, replace_shape, STATUS_OK
+from .t_range import require_t_range
 from .make import transaction, attach_view_provider as _attach_view_provider
 
 __all__ = ["EquiformMotionProxy", "PolePlanProxy", "make_equiform_motion", "make_pole_plan",

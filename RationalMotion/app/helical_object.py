@@ -26,8 +26,11 @@ import numpy as np
 import FreeCAD
 
 import RationalMotion as rm
-from .common import (ProxyBase, add_property, set_status, preferences, set_invalid,
-                     replace_shape, linked_shape, STATUS_OK)
+from .preferences import preferences
+from .properties import add_property
+from .proxy import ProxyBase
+from .recompute import set_status, set_invalid, replace_shape, STATUS_OK
+from .links import linked_shape
 
 MODES = ["faces", "shell", "solid"]
 AXIS_SOURCES = ["sketch z-axis", "sketch vertical axis", "linked", "vectors"]
@@ -252,7 +255,7 @@ class HelicalSweepProxy(ProxyBase):
             warnings.simplefilter("always")
             s = rm.sweep(M, curves, t_range=M.t_range)
         notes += sorted({str(w.message).split(":")[0] for w in caught})
-        from .common import flatten
+        from .transforms import flatten
         return flatten(s), notes, M
 
     def execute(self, obj):

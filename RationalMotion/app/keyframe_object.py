@@ -31,8 +31,11 @@ import numpy as np
 import FreeCAD
 
 import RationalMotion as rm
-from .common import (ProxyBase, add_property, set_status, placement_to_rt, preferences,
-                     STATUS_OK)
+from .preferences import preferences
+from .properties import add_property
+from .proxy import ProxyBase
+from .recompute import set_status, STATUS_OK
+from .transforms import placement_to_rt
 
 KINDS = ["spline", "polynomial"]
 PARAMETRIZATIONS = ["poses", "uniform", "custom"]
@@ -265,6 +268,6 @@ class KeyframeMotionProxy(ProxyBase):
         return classify_design(design_motion(obj))
 
     def pose(self, obj, t):
-        from .common import rt_to_placement
+        from .transforms import rt_to_placement
         R, tr = design_motion(obj).pose(float(t))
         return rt_to_placement(R, tr)

@@ -24,7 +24,7 @@ from .motion_object import MotionProxy, family_names, CUSTOM
 from .surface_object import MotionSurfaceProxy
 from .trajectory_object import TrajectoryProxy
 from .axodes_object import AxodesProxy
-from .common import is_motion
+from .proxy import is_motion
 
 __all__ = ["make_motion", "make_sweep", "make_trajectory", "make_axodes",
            "make_keyframe_motion", "make_helical_sweep", "VIEW_PROVIDERS"]

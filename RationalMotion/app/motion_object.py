@@ -15,8 +15,12 @@ import functools
 
 import RationalMotion as rm
 from . import coefficients as coef
-from .common import (ProxyBase, add_property, set_status, placement_to_rt, rt_to_placement,
-                     preferences, require_t_range, STATUS_OK)
+from .preferences import preferences
+from .properties import add_property
+from .proxy import ProxyBase
+from .recompute import set_status, STATUS_OK
+from .t_range import require_t_range
+from .transforms import placement_to_rt, rt_to_placement
 
 COEFFICIENT_PROPERTIES = ("D0", "D1", "D2", "D3", "V0", "V1", "V2", "V3")
 RECIPE_PROPERTIES = ("Family", "Order", "Class")

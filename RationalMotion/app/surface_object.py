@@ -13,9 +13,13 @@ import time
 import warnings
 
 import RationalMotion as rm
-from .common import (ProxyBase, add_property, set_status, preferences, link_sub_items,
-                     linked_shape, transform_curve, transform_surface, flatten, progress,
-                     set_invalid, replace_shape, require_t_range, initial_t_range, STATUS_OK)
+from .preferences import preferences
+from .properties import add_property
+from .proxy import ProxyBase
+from .recompute import set_status, progress, set_invalid, replace_shape, STATUS_OK
+from .t_range import require_t_range, initial_t_range
+from .transforms import transform_curve, transform_surface, flatten
+from .links import link_sub_items, linked_shape
 from .motion_object import core_motion, frame
 
 MODES = ["faces", "shell", "solid"]

@@ -10,9 +10,12 @@ import numpy as np
 
 import FreeCAD
 
-from .common import (ProxyBase, add_property, set_status, linked_shape, transform_curve,
-                     flatten, set_invalid, replace_shape, require_t_range, initial_t_range,
-                     STATUS_OK)
+from .properties import add_property
+from .proxy import ProxyBase
+from .recompute import set_status, set_invalid, replace_shape, STATUS_OK
+from .t_range import require_t_range, initial_t_range
+from .transforms import transform_curve, flatten
+from .links import linked_shape
 from .motion_object import core_motion, frame
 
 

@@ -22,7 +22,7 @@ EXTRA_COMMANDS = []    # commands of the optional tools (after a separator)
 
 if FreeCAD.GuiUp:
     import FreeCADGui
-    from . import common
+    from .resources import ICON_DIR, UI_DIR
 
     for _name in TOOLS:
         COMMANDS += getattr(importlib.import_module(f"{__name__}.{_name}"), "COMMANDS", [])
@@ -40,6 +40,6 @@ if FreeCAD.GuiUp:
         import os
         # FreeCAD 1.x shows the group with the icon "preferences-rational_motion" (else it
         # reports "Cannot find icon"): icons/preferences-rational_motion.svg
-        FreeCADGui.addIconPath(common.ICON_DIR)
-        FreeCADGui.addPreferencePage(os.path.join(common.UI_DIR, "preferences.ui"),
+        FreeCADGui.addIconPath(ICON_DIR)
+        FreeCADGui.addPreferencePage(os.path.join(UI_DIR, "preferences.ui"),
                                      "Rational Motion")

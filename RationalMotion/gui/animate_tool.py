@@ -13,12 +13,17 @@ import FreeCADGui
 from PySide import QtCore
 
 from RationalMotion.app.motion_object import world_pose
-from . import common
+from .resources import icon_path
+from .messages import guarded, message
+from .selection import split_selection, require_motions
+from .motion_choosers import fill_motion_combo, slider_from_t, combo_motion, t_from_slider
+from .commands import DocumentCommand
+from .task_panels import TaskPanel, show_panel
 
 STEPS = 1000
 
 
-class AnimatePanel(common.TaskPanel):
+class AnimatePanel(TaskPanel):
     ui_file = "animate.ui"
     transaction_name = "Animate"
 
@@ -27,13 +32,13 @@ class AnimatePanel(common.TaskPanel):
         self.objects = objects
         self.start = [o.Placement for o in objects]
         f = self.form
-        common.fill_motion_combo(f.motionCombo, self.doc, motion)
+        fill_motion_combo(f.motionCombo, self.doc, motion)
         f.objectLabel.setText("Object: " + ", ".join(o.Label for o in objects))
         m = self.motion()
         self.t = m.Time if m is not None else 0.0
         if m is not None:
             f.speedSpin.setValue(max(0.001, (m.TEnd - m.TStart) / 4.0))
-            f.timeSlider.setValue(common.slider_from_t(self.t, m.TStart, m.TEnd, STEPS))
+            f.timeSlider.setValue(slider_from_t(self.t, m.TStart, m.TEnd, STEPS))
         self.timer = QtCore.QTimer()
         self.timer.setInterval(40)
         self.timer.timeout.connect(self.tick)
@@ -46,7 +51,7 @@ class AnimatePanel(common.TaskPanel):
         self.set_t(self.t)
 
     def motion(self):
-        return common.combo_motion(self.form.motionCombo, self.doc)
+        return combo_motion(self.form.motionCombo, self.doc)
 
     def set_t(self, t):
         """Place every object at parameter t (silently skipped for an invalid motion)."""
@@ -66,13 +71,13 @@ class AnimatePanel(common.TaskPanel):
         self.form.timeLabel.setText(f"t = {t:.4g}")
         return True
 
-    @common.guarded("Animate")
+    @guarded("Animate")
     def on_slider(self, value):
         m = self.motion()
         if m is not None:
-            self.set_t(common.t_from_slider(value, m.TStart, m.TEnd, STEPS))
+            self.set_t(t_from_slider(value, m.TStart, m.TEnd, STEPS))
 
-    @common.guarded("Animate")
+    @guarded("Animate")
     def on_play(self, playing):
         self.form.playButton.setText("Pause" if playing else "Play")
         if playing:
@@ -81,7 +86,7 @@ class AnimatePanel(common.TaskPanel):
         else:
             self.timer.stop()
 
-    @common.guarded("Animate")
+    @guarded("Animate")
     def tick(self):
         m = self.motion()
         if m is None:
@@ -98,7 +103,7 @@ class AnimatePanel(common.TaskPanel):
                 self.form.playButton.setChecked(False)
         slider = self.form.timeSlider
         slider.blockSignals(True)
-        slider.setValue(common.slider_from_t(t, m.TStart, m.TEnd, STEPS))
+        slider.setValue(slider_from_t(t, m.TStart, m.TEnd, STEPS))
         slider.blockSignals(False)
         self.set_t(t)
         FreeCADGui.updateGui()
@@ -113,29 +118,29 @@ class AnimatePanel(common.TaskPanel):
             obj.Placement = p0
 
 
-class CommandAnimate(common.DocumentCommand):
+class CommandAnimate(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path("RationalMotion_Animate"),
+        return {"Pixmap": icon_path("RationalMotion_Animate"),
                 "MenuText": "Animate",
                 "ToolTip": "Move the selected object's placement along a rational motion "
                            "(slider, play/pause, speed)"}
 
-    @common.guarded("Animate")
+    @guarded("Animate")
     def Activated(self):
         doc = FreeCAD.ActiveDocument
-        motions, others = common.split_selection()
+        motions, others = split_selection()
         objects = []
         for sel in others:
             obj = sel.Object
             if "Placement" in obj.PropertiesList and obj not in objects:
                 objects.append(obj)
         if not objects:
-            common.message("select the object to animate (anything with a Placement) and "
-                           "optionally the Motion", "warning")
+            message("select the object to animate (anything with a Placement) and "
+                    "optionally the Motion", "warning")
             return
-        if not motions and not common.require_motions(doc):
+        if not motions and not require_motions(doc):
             return
-        common.show_panel(lambda: AnimatePanel(objects, motions[0] if motions else None, doc))
+        show_panel(lambda: AnimatePanel(objects, motions[0] if motions else None, doc))
 
 
 COMMANDS = ["RationalMotion_Animate"]

@@ -7,12 +7,19 @@ import FreeCAD
 import FreeCADGui
 
 from RationalMotion.app import make
-from RationalMotion.app.common import STATUS_OK, preferences
+from RationalMotion.app.preferences import preferences
+from RationalMotion.app.recompute import STATUS_OK
 from RationalMotion.app.axodes_object import WHICH
-from . import common
+from .resources import icon_path
+from .messages import guarded, message
+from .selection import split_selection, motions_in
+from .motion_choosers import fill_motion_and_range, combo_motion, checked_range
+from .commands import DocumentCommand
+from .task_panels import TaskPanel, show_panel
+from .view_providers import ViewProviderBase
 
 
-class ViewProviderAxodes(common.ViewProviderBase):
+class ViewProviderAxodes(ViewProviderBase):
     """View provider of the Axodes (saved files name this class)."""
     icon = "RationalMotion_Axodes"
 
@@ -43,7 +50,7 @@ def spherical_problem(motion):
     return None
 
 
-class AxodesPanel(common.TaskPanel):
+class AxodesPanel(TaskPanel):
     ui_file = "axodes.ui"
     transaction_name = "Create axodes"
 
@@ -51,27 +58,27 @@ class AxodesPanel(common.TaskPanel):
         super().__init__(doc)
         self.created = None
         f = self.form
-        common.fill_motion_and_range(f, self.doc, motion)
+        fill_motion_and_range(f, self.doc, motion)
         f.lengthSpin.setValue(2 * preferences()["preview_scale"])
         f.motionCombo.currentIndexChanged.connect(self.refresh)
         self.refresh()
 
-    @common.guarded("Axodes")
+    @guarded("Axodes")
     def refresh(self, *_):
-        m = common.combo_motion(self.form.motionCombo, self.doc)
+        m = combo_motion(self.form.motionCombo, self.doc)
         problem = spherical_problem(m) if m is not None else "no motion"
         self.form.infoLabel.setText(problem or "spherical: the axodes are two rolling cones")
         self.form.infoLabel.setStyleSheet("color: #c00000" if problem else "")
 
     def do_accept(self):
         f = self.form
-        motion = common.combo_motion(f.motionCombo, self.doc)
+        motion = combo_motion(f.motionCombo, self.doc)
         problem = spherical_problem(motion) if motion is not None else \
             "no motion chosen; create a spherical one with 'New rational motion'"
         if problem:
-            common.message(problem, "warning")
+            message(problem, "warning")
             return False
-        t_range = common.checked_range(f)
+        t_range = checked_range(f)
         if t_range is None:
             return False
         self.open_transaction()
@@ -79,31 +86,31 @@ class AxodesPanel(common.TaskPanel):
                               which=WHICH[f.whichCombo.currentIndex()])
         self.created = ax
         if ax.Status != STATUS_OK:
-            common.message(f"{ax.Label}: {ax.Status}", "warning")
+            message(f"{ax.Label}: {ax.Status}", "warning")
         return True
 
 
-class CommandAxodes(common.DocumentCommand):
+class CommandAxodes(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path("RationalMotion_Axodes"),
+        return {"Pixmap": icon_path("RationalMotion_Axodes"),
                 "MenuText": "Axodes",
                 "ToolTip": "The fixed and moving axodes (rolling cones) of a spherical motion"}
 
-    @common.guarded("Axodes")
+    @guarded("Axodes")
     def Activated(self):
         doc = FreeCAD.ActiveDocument
-        motions, _ = common.split_selection()
-        candidates = motions or common.motions_in(doc)
+        motions, _ = split_selection()
+        candidates = motions or motions_in(doc)
         if not candidates:
-            common.message("there is no motion; create a spherical one with 'New rational "
-                           "motion' (family 'spherical')", "warning")
+            message("there is no motion; create a spherical one with 'New rational "
+                    "motion' (family 'spherical')", "warning")
             return
         if motions:
             problem = spherical_problem(motions[0])
             if problem:
-                common.message(problem, "warning")
+                message(problem, "warning")
                 return
-        common.show_panel(lambda: AxodesPanel(motions[0] if motions else None, doc))
+        show_panel(lambda: AxodesPanel(motions[0] if motions else None, doc))
 
 
 COMMANDS = ["RationalMotion_Axodes"]

@@ -28,7 +28,8 @@ import time
 import FreeCAD
 
 from RationalMotion.app import make
-from RationalMotion.app.common import STATUS_OK, container_placement
+from RationalMotion.app.recompute import STATUS_OK
+from RationalMotion.app.links import container_placement
 from RationalMotion.app.chain_objects import (core_chain, is_chain_envelope, is_evolutoid,
                                               make_chain_envelope, make_evolutoid,
                                               phi_interval, source_link)
@@ -36,9 +37,13 @@ from RationalMotion.app.chain_objects import (core_chain, is_chain_envelope, is_
 if FreeCAD.GuiUp:
     import FreeCADGui
     from PySide import QtCore, QtGui
-    from . import common
-    _TaskPanel, _ViewProvider, _guarded = (common.TaskPanel, common.EditableViewProvider,
-                                           common.guarded)
+    from .resources import icon_path
+    from .messages import guarded, status_ok, message
+    from .motion_choosers import slider_from_t, t_from_slider
+    from .commands import DocumentCommand
+    from .task_panels import TaskPanel, show_panel
+    from .view_providers import EditableViewProvider
+    _TaskPanel, _ViewProvider, _guarded = TaskPanel, EditableViewProvider, guarded
 else:                       # importable headless (nothing is registered then)
     _TaskPanel = _ViewProvider = object
 
@@ -269,12 +274,12 @@ class ChainEnvelopePanel(_DocumentPanel):
     # -- OK / Cancel -----------------------------------------------------------------------
     def do_accept(self):
         self.on_links()
-        return common.status_ok(self.obj, "Fix the links or press Cancel")
+        return status_ok(self.obj, "Fix the links or press Cancel")
 
 
-class CommandChainEnvelope(common.DocumentCommand):
+class CommandChainEnvelope(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path("RationalMotion_ChainEnvelope"),
+        return {"Pixmap": icon_path("RationalMotion_ChainEnvelope"),
                 "MenuText": "Chain envelope",
                 "ToolTip": "The envelope of a line T carried by a chain of links "
                            "(Gelenkhuellbahn): type length, rate and phase of each link; the "
@@ -282,7 +287,7 @@ class CommandChainEnvelope(common.DocumentCommand):
 
     @_guarded("Chain envelope")
     def Activated(self):
-        common.show_panel(ChainEnvelopePanel(doc=FreeCAD.ActiveDocument))
+        show_panel(ChainEnvelopePanel(doc=FreeCAD.ActiveDocument))
 
 
 # ---------------------------------------------------------------------------
@@ -372,12 +377,12 @@ class EvolutoidPanel(_DocumentPanel):
         return ok
 
     def do_accept(self):
-        return common.status_ok(self.obj, "Change beta or the source, or press Cancel")
+        return status_ok(self.obj, "Change beta or the source, or press Cancel")
 
 
-class CommandEvolutoid(common.DocumentCommand):
+class CommandEvolutoid(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path("RationalMotion_Evolutoid"),
+        return {"Pixmap": icon_path("RationalMotion_Evolutoid"),
                 "MenuText": "Evolutoid",
                 "ToolTip": "The evolutoid of the selected chain envelope or planar edge: the "
                            "envelope of the lines meeting its tangents under the angle beta "
@@ -387,13 +392,13 @@ class CommandEvolutoid(common.DocumentCommand):
     def Activated(self):
         sel = FreeCADGui.Selection.getSelectionEx()
         if not sel:
-            common.message("select a chain envelope, an evolutoid or a planar edge (e.g. an "
-                           "ellipse of a sketch) first", "warning")
+            message("select a chain envelope, an evolutoid or a planar edge (e.g. an "
+                    "ellipse of a sketch) first", "warning")
             return
         s = sel[0]
         edges = [n for n in s.SubElementNames if n.startswith("Edge")]
         source = source_link((s.Object, edges[:1]) if edges else s.Object)
-        common.show_panel(EvolutoidPanel(doc=s.Object.Document, source=source))
+        show_panel(EvolutoidPanel(doc=s.Object.Document, source=source))
 
 
 # ---------------------------------------------------------------------------
@@ -520,7 +525,7 @@ class AnimateChainPanel(_TaskPanel):
         if envelope in self.envelopes:
             self.envelopes.remove(envelope)
             self.envelopes.insert(0, envelope)
-        icon = QtGui.QIcon(common.icon_path("RationalMotion_ChainEnvelope"))
+        icon = QtGui.QIcon(icon_path("RationalMotion_ChainEnvelope"))
         for e in self.envelopes:
             f.chainCombo.addItem(icon, e.Label, e.Name)
         self.phi = 0.0
@@ -593,7 +598,7 @@ class AnimateChainPanel(_TaskPanel):
         if not from_slider:
             s = self.form.phiSlider
             s.blockSignals(True)
-            s.setValue(common.slider_from_t(phi, phi0, phi1, STEPS))
+            s.setValue(slider_from_t(phi, phi0, phi1, STEPS))
             s.blockSignals(False)
         _red(self.form.phiLabel, f"phi = {math.degrees(phi):.2f} deg  (range "
              f"{math.degrees(phi0):g} .. {math.degrees(phi1):g} deg)", False)
@@ -601,7 +606,7 @@ class AnimateChainPanel(_TaskPanel):
 
     @_guarded("Turning T")
     def on_slider(self, value):
-        self.set_phi(common.t_from_slider(value, self.range[0], self.range[1], STEPS),
+        self.set_phi(t_from_slider(value, self.range[0], self.range[1], STEPS),
                      from_slider=True)
 
     @_guarded("Play")
@@ -659,9 +664,9 @@ class AnimateChainPanel(_TaskPanel):
         return True
 
 
-class CommandAnimateChain(common.DocumentCommand):
+class CommandAnimateChain(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path("RationalMotion_AnimateChain"),
+        return {"Pixmap": icon_path("RationalMotion_AnimateChain"),
                 "MenuText": "Animate chain",
                 "ToolTip": "Turn the line T of the selected chain envelope: the links, T and "
                            "the envelope it rolls out (slider, play/pause, speed)"}
@@ -672,10 +677,10 @@ class CommandAnimateChain(common.DocumentCommand):
         chosen = [s.Object for s in FreeCADGui.Selection.getSelectionEx()
                   if is_chain_envelope(s.Object)]
         if not chosen and not chain_envelopes_in(doc):
-            common.message("there is no chain envelope in this document; create one with "
-                           "'Chain envelope' first", "warning")
+            message("there is no chain envelope in this document; create one with "
+                    "'Chain envelope' first", "warning")
             return
-        common.show_panel(AnimateChainPanel(chosen[0] if chosen else None, doc))
+        show_panel(AnimateChainPanel(chosen[0] if chosen else None, doc))
 
 
 if FreeCAD.GuiUp:

@@ -14,7 +14,12 @@ import FreeCAD
 import FreeCADGui
 
 from RationalMotion.app.motion_object import classification_text, core_motion
-from . import common
+from .resources import icon_path
+from .messages import guarded, message
+from .selection import split_selection, motions_in
+from .motion_choosers import fill_motion_combo, combo_motion
+from .commands import DocumentCommand
+from .task_panels import TaskPanel, show_panel
 
 
 def _vec(v):
@@ -55,14 +60,14 @@ def _html(lines):
     return "<br>".join(html.escape(s).replace("  ", "&nbsp;&nbsp;") for s in lines)
 
 
-class ClassifyPanel(common.TaskPanel):
+class ClassifyPanel(TaskPanel):
     ui_file = "classify.ui"
     transaction_name = "Classify motion"
 
     def __init__(self, motion=None, doc=None):
         super().__init__(doc)
         self.lines = []
-        common.fill_motion_combo(self.form.motionCombo, self.doc, motion)
+        fill_motion_combo(self.form.motionCombo, self.doc, motion)
         self.form.motionCombo.currentIndexChanged.connect(self.refresh)
         self.form.drawTranslationButton.clicked.connect(self.draw_translation)
         self.split_lines = []
@@ -72,9 +77,9 @@ class ClassifyPanel(common.TaskPanel):
         from PySide import QtGui
         return int(QtGui.QDialogButtonBox.Close)
 
-    @common.guarded("Classify motion")
+    @guarded("Classify motion")
     def refresh(self, *_):
-        obj = common.combo_motion(self.form.motionCombo, self.doc)
+        obj = combo_motion(self.form.motionCombo, self.doc)
         if obj is None:
             self.lines = ["no motion"]
         else:
@@ -82,7 +87,7 @@ class ClassifyPanel(common.TaskPanel):
                 self.lines = [obj.Label] + classification_text(obj.Proxy.classify(obj))
             except ValueError as e:
                 self.lines = [obj.Label, f"Invalid: {e}"]
-                common.message(f"{obj.Label}: {e}", "warning")
+                message(f"{obj.Label}: {e}", "warning")
         self.form.reportText.setHtml(_html(self.lines))
         FreeCAD.Console.PrintMessage("\n".join(self.lines) + "\n")
         self.split_lines = []
@@ -94,10 +99,10 @@ class ClassifyPanel(common.TaskPanel):
         self.form.splitText.setHtml(_html(self.split_lines))
         self.form.drawTranslationButton.setEnabled(obj is not None)
 
-    @common.guarded("Draw translation curve")
+    @guarded("Draw translation curve")
     def draw_translation(self, *_):
         """The origin's path v / (v0* xi) as an edge (Part::Feature) in the fixed frame."""
-        obj = common.combo_motion(self.form.motionCombo, self.doc)
+        obj = combo_motion(self.form.motionCombo, self.doc)
         if obj is None:
             return None
         from RationalMotion.app import part
@@ -105,7 +110,7 @@ class ClassifyPanel(common.TaskPanel):
         try:
             curve = translation_curve(core_motion(obj), (t0, t1))
         except ValueError as e:
-            common.message(f"{obj.Label}: {e}", "warning")
+            message(f"{obj.Label}: {e}", "warning")
             return None
         self.doc.openTransaction("Draw translation curve")
         try:
@@ -121,22 +126,22 @@ class ClassifyPanel(common.TaskPanel):
         return feature
 
 
-class CommandClassify(common.DocumentCommand):
+class CommandClassify(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path("RationalMotion_Classify"),
+        return {"Pixmap": icon_path("RationalMotion_Classify"),
                 "MenuText": "Classify motion",
                 "ToolTip": "Report order m, class k, points at infinity and whether the motion "
                            "is spherical, planar or Schönflies"}
 
-    @common.guarded("Classify motion")
+    @guarded("Classify motion")
     def Activated(self):
         doc = FreeCAD.ActiveDocument
-        motions, _ = common.split_selection()
-        if not motions and not common.motions_in(doc):
-            common.message("there is no motion to classify; create one with 'New rational "
-                           "motion' or select one", "warning")
+        motions, _ = split_selection()
+        if not motions and not motions_in(doc):
+            message("there is no motion to classify; create one with 'New rational "
+                    "motion' or select one", "warning")
             return
-        common.show_panel(lambda: ClassifyPanel(motions[0] if motions else None, doc))
+        show_panel(lambda: ClassifyPanel(motions[0] if motions else None, doc))
 
 
 COMMANDS = ["RationalMotion_Classify"]

@@ -23,7 +23,7 @@ import time
 import FreeCAD
 
 from RationalMotion.app import make
-from RationalMotion.app.common import STATUS_OK
+from RationalMotion.app.recompute import STATUS_OK
 from RationalMotion.app.equiform_objects import (MAX_MOTIONS, COEFFICIENT_PROPERTIES,
                                                  instant_state, is_equiform_motion,
                                                  make_equiform_motion, make_pole_plan,
@@ -32,9 +32,14 @@ from RationalMotion.app.equiform_objects import (MAX_MOTIONS, COEFFICIENT_PROPER
 if FreeCAD.GuiUp:
     import FreeCADGui
     from PySide import QtCore, QtGui
-    from . import common
-    _TaskPanel, _ViewProvider, _guarded = (common.TaskPanel, common.EditableViewProvider,
-                                           common.guarded)
+    from .resources import icon_path
+    from .messages import guarded, status_ok, message
+    from .motion_choosers import slider_from_t, t_from_slider
+    from .commands import DocumentCommand
+    from .task_panels import TaskPanel, show_panel
+    from .view_providers import EditableViewProvider
+    _TaskPanel, _ViewProvider, _guarded = (TaskPanel, EditableViewProvider,
+                                           guarded)
 else:                       # importable headless (nothing is registered then)
     _TaskPanel = _ViewProvider = object
 
@@ -286,12 +291,12 @@ class EquiformMotionPanel(_TaskPanel):
 
     def do_accept(self):
         self.on_coefficients()
-        return common.status_ok(self.obj, "Fix the coefficients or press Cancel")
+        return status_ok(self.obj, "Fix the coefficients or press Cancel")
 
 
-class CommandEquiformMotion(common.DocumentCommand):
+class CommandEquiformMotion(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path("RationalMotion_EquiformMotion"),
+        return {"Pixmap": icon_path("RationalMotion_EquiformMotion"),
                 "MenuText": "Equiform motion",
                 "ToolTip": "Create a planar similarity motion z = a(t) z' + b(t): type the "
                            "coefficients of a and b (complex numbers allowed); the pole and "
@@ -299,7 +304,7 @@ class CommandEquiformMotion(common.DocumentCommand):
 
     @_guarded("Equiform motion")
     def Activated(self):
-        common.show_panel(EquiformMotionPanel(doc=FreeCAD.ActiveDocument))
+        show_panel(EquiformMotionPanel(doc=FreeCAD.ActiveDocument))
 
 
 # ---------------------------------------------------------------------------
@@ -321,7 +326,7 @@ class PolePlanPanel(_TaskPanel):
         f.tStartSpin.setValue(obj.TStart)
         f.tEndSpin.setValue(obj.TEnd)
         f.timeSpin.setValue(obj.Time)
-        f.timeSlider.setValue(common.slider_from_t(obj.Time, obj.TStart, obj.TEnd, STEPS))
+        f.timeSlider.setValue(slider_from_t(obj.Time, obj.TStart, obj.TEnd, STEPS))
         f.circlesCheck.setChecked(obj.ShowCircles)
         f.apolloniusCheck.setChecked(obj.ShowApollonius)
         f.targetLinesCheck.setChecked(obj.ShowTargetLines)
@@ -371,7 +376,7 @@ class PolePlanPanel(_TaskPanel):
         lst.clear()
         linked = [m for m in self.obj.Motions if is_equiform_motion(m)]
         others = [m for m in equiform_motions_in(self.doc) if m not in linked]
-        icon = QtGui.QIcon(common.icon_path("RationalMotion_EquiformMotion"))
+        icon = QtGui.QIcon(icon_path("RationalMotion_EquiformMotion"))
         for m in linked + others:
             item = QtGui.QListWidgetItem(icon, m.Label)
             item.setData(QtCore.Qt.UserRole, m.Name)
@@ -421,15 +426,15 @@ class PolePlanPanel(_TaskPanel):
         f.timeSpin.blockSignals(False)
         if not from_slider:
             f.timeSlider.blockSignals(True)
-            f.timeSlider.setValue(common.slider_from_t(t, self.obj.TStart, self.obj.TEnd,
-                                                       STEPS))
+            f.timeSlider.setValue(slider_from_t(t, self.obj.TStart, self.obj.TEnd,
+                                                STEPS))
             f.timeSlider.blockSignals(False)
         self.update_result()
 
     @_guarded("Moving T")
     def on_slider(self, value):
         if not self._loading:
-            self.set_t(common.t_from_slider(value, self.obj.TStart, self.obj.TEnd, STEPS),
+            self.set_t(t_from_slider(value, self.obj.TStart, self.obj.TEnd, STEPS),
                        from_slider=True)
 
     @_guarded("Setting T")
@@ -512,15 +517,15 @@ class PolePlanPanel(_TaskPanel):
     # -- OK / Cancel -------------------------------------------------------------------
     def do_accept(self):
         self.timer.stop()
-        return common.status_ok(self.obj, "Fix it or press Cancel")
+        return status_ok(self.obj, "Fix it or press Cancel")
 
     def do_reject(self):
         self.timer.stop()
 
 
-class CommandPolePlan(common.DocumentCommand):
+class CommandPolePlan(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path("RationalMotion_PolePlan"),
+        return {"Pixmap": icon_path("RationalMotion_PolePlan"),
                 "MenuText": "Pole plan",
                 "ToolTip": "The pole plan of up to 8 equiform motions at time T: relative "
                            "poles, three-pole circles, Apollonius circles, target points, "
@@ -531,14 +536,14 @@ class CommandPolePlan(common.DocumentCommand):
         doc = FreeCAD.ActiveDocument
         chosen = selected_equiform_motions()
         if not chosen and not equiform_motions_in(doc):
-            common.message("there is no equiform motion in this document; create one with "
-                           "'Equiform motion' first", "warning")
+            message("there is no equiform motion in this document; create one with "
+                    "'Equiform motion' first", "warning")
             return
         if len(chosen) > MAX_MOTIONS:
-            common.message(f"{len(chosen)} equiform motions are selected, but a pole plan "
-                           f"takes at most {MAX_MOTIONS}; the plan stays invalid until you "
-                           f"untick {len(chosen) - MAX_MOTIONS} of them", "warning")
-        common.show_panel(PolePlanPanel(doc=doc, motions=chosen))
+            message(f"{len(chosen)} equiform motions are selected, but a pole plan "
+                    f"takes at most {MAX_MOTIONS}; the plan stays invalid until you "
+                    f"untick {len(chosen) - MAX_MOTIONS} of them", "warning")
+        show_panel(PolePlanPanel(doc=doc, motions=chosen))
 
 
 if FreeCAD.GuiUp:

@@ -12,17 +12,23 @@ import FreeCADGui
 from PySide import QtCore
 
 from RationalMotion.app import make
-from RationalMotion.app.common import STATUS_OK, preferences
+from RationalMotion.app.preferences import preferences
+from RationalMotion.app.recompute import STATUS_OK
 from RationalMotion.app.helical_object import (AXIS_SOURCES, EXTENTS, HANDS, MODES,
                                                DEFAULT_TOLERANCE)
 from RationalMotion.app.coefficients import parse_number
-from . import common
+from .resources import icon_path
+from .messages import guarded, message, status_ok
+from .selection import split_selection
+from .commands import DocumentCommand
+from .task_panels import TaskPanel, show_panel
+from .view_providers import EditableViewProvider
 from .sweep_tool import profiles_from_selection
 
 ICON = "RationalMotion_Helical"
 
 
-class ViewProviderHelicalSweep(common.EditableViewProvider):
+class ViewProviderHelicalSweep(EditableViewProvider):
     """View provider of a HelicalSweep (saved files name this class)."""
     icon = ICON
 
@@ -66,7 +72,7 @@ def new_helical_object(doc, profile, axis):
                                    mode=preferences()["shape_mode"], **kw)
 
 
-class HelicalPanel(common.TaskPanel):
+class HelicalPanel(TaskPanel):
     """Axis, pitch, turns / height, handedness, tolerance and output of one HelicalSweep."""
     ui_file = "helical.ui"
 
@@ -126,14 +132,14 @@ class HelicalPanel(common.TaskPanel):
             lab.setText(self.obj.Status)
             lab.setStyleSheet("color: #c00000")
 
-    @common.guarded("Helical Bewegfläche")
+    @guarded("Helical Bewegfläche")
     def on_change(self, *_):
         if self._loading:
             return
         self.show_extent()
         self.timer.start()
 
-    @common.guarded("Helical Bewegfläche")
+    @guarded("Helical Bewegfläche")
     def push(self):
         """Write the widgets into the object and rebuild it (False if the input is bad)."""
         self.timer.stop()
@@ -161,34 +167,34 @@ class HelicalPanel(common.TaskPanel):
 
     def do_accept(self):
         if self.push() is False and self.obj.Status == STATUS_OK:
-            common.message(f"{self.form.infoLabel.text()}; fix it or press Cancel", "warning")
+            message(f"{self.form.infoLabel.text()}; fix it or press Cancel", "warning")
             return False
-        return common.status_ok(self.obj, "Fix the inputs or press Cancel")
+        return status_ok(self.obj, "Fix the inputs or press Cancel")
 
 
-class CommandHelical(common.DocumentCommand):
+class CommandHelical(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path(ICON),
+        return {"Pixmap": icon_path(ICON),
                 "MenuText": "Helical Bewegfläche",
                 "ToolTip": "Sweep the selected profile (sketch, edges) by a screw motion: "
                            "threads and springs with a certified axial error; optionally "
                            "select a datum line or straight edge as the axis"}
 
-    @common.guarded("Helical Bewegfläche")
+    @guarded("Helical Bewegfläche")
     def Activated(self):
-        _, others = common.split_selection()
+        _, others = split_selection()
         rest, axis = split_axis_selection(others)
         profiles, rejected = profiles_from_selection(rest)
         if rejected:
-            common.message("ignored in the selection: " + "; ".join(rejected), "warning")
+            message("ignored in the selection: " + "; ".join(rejected), "warning")
         if not profiles:
-            common.message("select a profile first: a sketch, a wire or edges (and optionally "
-                           "a datum line or straight edge as the axis)", "warning")
+            message("select a profile first: a sketch, a wire or edges (and optionally "
+                    "a datum line or straight edge as the axis)", "warning")
             return
         obj, subs = profiles[0]
         profile = (obj, subs) if subs else obj
-        common.show_panel(lambda: HelicalPanel(doc=FreeCAD.ActiveDocument, profile=profile,
-                                               axis=axis))
+        show_panel(lambda: HelicalPanel(doc=FreeCAD.ActiveDocument, profile=profile,
+                                        axis=axis))
 
 
 COMMANDS = ["RationalMotion_Helical"]

@@ -21,9 +21,14 @@ from PySide import QtCore, QtGui
 from RationalMotion.app import make
 from RationalMotion.app.keyframe_object import (KeyframeMotionProxy, KINDS, PARAMETRIZATIONS,
                                                 placement_of, keyframe_placements)
-from RationalMotion.app.common import placement_to_rt
+from RationalMotion.app.transforms import placement_to_rt
 from RationalMotion.app.coefficients import parse_number
-from . import common
+from RationalMotion.app.recompute import STATUS_OK
+from .resources import icon_path
+from .messages import guarded, message, status_ok
+from .motion_choosers import slider_from_t, t_from_slider
+from .commands import DocumentCommand
+from .task_panels import TaskPanel, show_panel
 from .motion_tool import ViewProviderMotion
 
 ICON = "RationalMotion_Keyframes"
@@ -92,7 +97,7 @@ def split_pose_selection():
     return good, bad
 
 
-class KeyframePanel(common.TaskPanel):
+class KeyframePanel(TaskPanel):
     """Keyframes, kind, continuity, degree/class, closed, parametrization, preview time."""
     ui_file = "keyframe.ui"
 
@@ -137,7 +142,7 @@ class KeyframePanel(common.TaskPanel):
         f.paramCombo.setCurrentIndex(PARAMETRIZATIONS.index(o.Parametrization))
         f.paramsEdit.setText(", ".join(f"{x:.6g}" for x in o.Parameters))
         self.show_kind()
-        f.timeSlider.setValue(common.slider_from_t(o.Time, o.TStart, o.TEnd))
+        f.timeSlider.setValue(slider_from_t(o.Time, o.TStart, o.TEnd))
         f.timeLabel.setText(f"t = {o.Time:.4g}")
 
     def show_kind(self):
@@ -153,7 +158,7 @@ class KeyframePanel(common.TaskPanel):
         lab = self.form.resultLabel
         o = self.obj
         n = len(o.Keyframes) or len(o.Poses)
-        if o.Status == common.STATUS_OK:
+        if o.Status == STATUS_OK:
             lab.setText(f"{n} poses: order m = {o.Order}, class k = {o.Class}; "
                         f"t in [{o.TStart:.4g}, {o.TEnd:.4g}]\n{o.Classification}")
             lab.setStyleSheet("")
@@ -170,21 +175,21 @@ class KeyframePanel(common.TaskPanel):
         self.update_result()
 
     # -- reactions -------------------------------------------------------------------
-    @common.guarded("Adding keyframes")
+    @guarded("Adding keyframes")
     def on_add(self, *_):
         good, bad = split_pose_selection()
         if bad:
-            common.message(f"{', '.join(bad)}: no Placement, so no pose; pick LCS, datum "
-                           "coordinate systems, links, Part features or sketches", "warning")
+            message(f"{', '.join(bad)}: no Placement, so no pose; pick LCS, datum "
+                    "coordinate systems, links, Part features or sketches", "warning")
         links = list(self.obj.Keyframes)
         new = [o for o in good if o not in links and o is not self.obj]
         if not new and not bad:
-            common.message("select the objects to add (LCS, links, Part features, sketches) "
-                           "in the 3D view or the tree first", "warning")
+            message("select the objects to add (LCS, links, Part features, sketches) "
+                    "in the 3D view or the tree first", "warning")
         self.obj.Keyframes = links + new
         self.reload()
 
-    @common.guarded("Removing a keyframe")
+    @guarded("Removing a keyframe")
     def on_remove(self, *_):
         row = self.form.keyframeList.currentRow()
         links = list(self.obj.Keyframes)
@@ -193,7 +198,7 @@ class KeyframePanel(common.TaskPanel):
             self.obj.Keyframes = links
             self.reload()
 
-    @common.guarded("Reordering keyframes")
+    @guarded("Reordering keyframes")
     def on_move(self, step):
         row = self.form.keyframeList.currentRow()
         links = list(self.obj.Keyframes)
@@ -217,7 +222,7 @@ class KeyframePanel(common.TaskPanel):
                   for i, x in enumerate(text.replace(";", ",").split(",")) if x.strip()]
         return values
 
-    @common.guarded("Changing the motion")
+    @guarded("Changing the motion")
     def on_settings(self, *_):
         if self._loading:
             return
@@ -232,41 +237,41 @@ class KeyframePanel(common.TaskPanel):
             try:
                 o.Parameters = self.params_from_text()
             except ValueError as e:
-                common.message(str(e), "warning")
+                message(str(e), "warning")
         self.show_kind()
         self.recompute()
 
-    @common.guarded("Moving the preview")
+    @guarded("Moving the preview")
     def on_time(self, value):
         if self._loading:
             return
-        t = common.t_from_slider(value, self.obj.TStart, self.obj.TEnd)
+        t = t_from_slider(value, self.obj.TStart, self.obj.TEnd)
         self.obj.Time = t
         self.form.timeLabel.setText(f"t = {t:.4g}")
 
     # -- OK / Cancel -------------------------------------------------------------------
     def do_accept(self):
         self.doc.recompute()
-        return common.status_ok(self.obj, "Add keyframes, change the settings or press "
-                                          "Cancel")
+        return status_ok(self.obj, "Add keyframes, change the settings or press "
+                                   "Cancel")
 
 
-class CommandKeyframeMotion(common.DocumentCommand):
+class CommandKeyframeMotion(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path(ICON),
+        return {"Pixmap": icon_path(ICON),
                 "MenuText": "Motion through poses",
                 "ToolTip": "Select 2 or more objects with a Placement (LCS, links, Part "
                            "features, sketches): a rational spline or polynomial motion "
                            "through their poses, recomputed when they move"}
 
-    @common.guarded("Motion through poses")
+    @guarded("Motion through poses")
     def Activated(self):
         good, bad = split_pose_selection()
         if bad:
-            common.message(f"{', '.join(bad)}: no Placement, so no pose; left out. Pick LCS, "
-                           "datum coordinate systems, links, Part features or sketches",
-                           "warning")
-        common.show_panel(lambda: KeyframePanel(doc=FreeCAD.ActiveDocument, objects=good))
+            message(f"{', '.join(bad)}: no Placement, so no pose; left out. Pick LCS, "
+                    "datum coordinate systems, links, Part features or sketches",
+                    "warning")
+        show_panel(lambda: KeyframePanel(doc=FreeCAD.ActiveDocument, objects=good))
 
 
 COMMANDS = ["RationalMotion_KeyframeMotion"]

@@ -16,14 +16,19 @@ import FreeCADGui
 from PySide import QtCore
 
 from RationalMotion.app import make
-from RationalMotion.app.common import preferences
+from RationalMotion.app.preferences import preferences
 from RationalMotion.app.motion_object import (COEFFICIENT_PROPERTIES, CUSTOM, GENERIC,
                                               family_names, family_order_class,
                                               motion_from_texts, describe, core_motion,
                                               INPUTS, NORMAL_FORM, MATRIX, DUAL_QUATERNION,
                                               SOURCE_PROPERTIES, SOURCE_SIZES,
                                               motion_from_source, source_texts)
-from . import common
+from .resources import icon_path
+from .messages import guarded, message, status_ok
+from .motion_choosers import slider_from_t, t_from_slider
+from .commands import DocumentCommand
+from .task_panels import TaskPanel, show_panel
+from .view_providers import EditableViewProvider
 
 EDITS = ("d0Edit", "d1Edit", "d2Edit", "d3Edit", "v0Edit", "v1Edit", "v2Edit", "v3Edit")
 SOURCE_EDITS = {MATRIX: tuple(f"m{i}{j}Edit" for i in range(4) for j in range(4)),
@@ -68,7 +73,7 @@ def preview_polylines(obj, samples):
     return axes, trajectories
 
 
-class ViewProviderMotion(common.EditableViewProvider):
+class ViewProviderMotion(EditableViewProvider):
     """Draws the moving frame at Time and a few trajectories (saved files name this class)."""
     icon = "RationalMotion_NewMotion"
     _pending = False
@@ -156,7 +161,7 @@ class ViewProviderMotion(common.EditableViewProvider):
 make.VIEW_PROVIDERS["Motion"] = ViewProviderMotion
 
 
-class MotionPanel(common.TaskPanel):
+class MotionPanel(TaskPanel):
     """Order, class, family, coefficients, range and preview time of one Motion."""
     ui_file = "motion.ui"
 
@@ -205,7 +210,7 @@ class MotionPanel(common.TaskPanel):
             e.setText(getattr(o, p))
         f.tStartSpin.setValue(o.TStart)
         f.tEndSpin.setValue(o.TEnd)
-        f.timeSlider.setValue(common.slider_from_t(o.Time, o.TStart, o.TEnd))
+        f.timeSlider.setValue(slider_from_t(o.Time, o.TStart, o.TEnd))
         f.timeLabel.setText(f"t = {o.Time:.4g}")
         self.load_source()
 
@@ -296,7 +301,7 @@ class MotionPanel(common.TaskPanel):
             return False
 
     # -- reactions -----------------------------------------------------------------
-    @common.guarded("Changing order/class")
+    @guarded("Changing order/class")
     def on_order_class(self, *_):
         if self._loading:
             return
@@ -311,7 +316,7 @@ class MotionPanel(common.TaskPanel):
             family = GENERIC
         self.apply_recipe(family, m, k)
 
-    @common.guarded("Changing the family")
+    @guarded("Changing the family")
     def on_family(self, *_):
         self.apply_recipe(self.form.familyCombo.currentText(), self.form.orderSpin.value(),
                           self.form.classSpin.value())
@@ -320,7 +325,7 @@ class MotionPanel(common.TaskPanel):
         self.push_timer.stop()
         self.source_timer.stop()
 
-    @common.guarded("Changing the input")
+    @guarded("Changing the input")
     def on_input(self, *_):
         kind = self.input_kind()
         self.push_timer.stop()
@@ -340,12 +345,12 @@ class MotionPanel(common.TaskPanel):
         self._loading = False
         self.update_classification()
 
-    @common.guarded("Editing the input")
+    @guarded("Editing the input")
     def on_source_text(self, *_):
         self.update_source_status()
         self.source_timer.start()
 
-    @common.guarded("Editing the input")
+    @guarded("Editing the input")
     def push_source(self):
         """Hand the typed matrix / dual quaternion to the object (kept if invalid)."""
         self.source_timer.stop()
@@ -372,19 +377,19 @@ class MotionPanel(common.TaskPanel):
             return
         ok = self.obj.Proxy.set_recipe(self.obj, family, m, k)
         if not ok:
-            common.message(self.obj.Status, "warning")
+            message(self.obj.Status, "warning")
         self.doc.recompute()
         self._loading = True
         self.load_from_object()
         self._loading = False
         self.update_classification()
 
-    @common.guarded("Editing coefficients")
+    @guarded("Editing coefficients")
     def on_coefficients(self, *_):
         self.update_classification()
         self.push_timer.start()
 
-    @common.guarded("Editing coefficients")
+    @guarded("Editing coefficients")
     def push_coefficients(self):
         self.push_timer.stop()
         for e, p in zip(self.edits, COEFFICIENT_PROPERTIES):
@@ -399,7 +404,7 @@ class MotionPanel(common.TaskPanel):
         self._loading = False
         self.update_classification()
 
-    @common.guarded("Changing the range")
+    @guarded("Changing the range")
     def on_range(self, *_):
         if self._loading:
             return
@@ -408,11 +413,11 @@ class MotionPanel(common.TaskPanel):
         self.on_time(self.form.timeSlider.value())
         self.doc.recompute()
 
-    @common.guarded("Moving the preview")
+    @guarded("Moving the preview")
     def on_time(self, value):
         if self._loading:
             return
-        t = common.t_from_slider(value, self.obj.TStart, self.obj.TEnd)
+        t = t_from_slider(value, self.obj.TStart, self.obj.TEnd)
         self.obj.Time = t
         self.form.timeLabel.setText(f"t = {t:.4g}")
 
@@ -420,27 +425,27 @@ class MotionPanel(common.TaskPanel):
     def do_accept(self):
         if self.input_kind() != NORMAL_FORM:
             if not self.push_source():
-                common.message(f"{self.form.inputStatusLabel.text()}; fix the "
-                               f"{self.input_kind()} or press Cancel", "warning")
+                message(f"{self.form.inputStatusLabel.text()}; fix the "
+                        f"{self.input_kind()} or press Cancel", "warning")
                 return False
         else:
             self.push_coefficients()
         if not self.form.tStartSpin.value() < self.form.tEndSpin.value():
-            common.message("the range needs t from < t to; fix the range or Cancel", "warning")
+            message("the range needs t from < t to; fix the range or Cancel", "warning")
             return False
-        return common.status_ok(self.obj, "Fix the coefficients or press Cancel")
+        return status_ok(self.obj, "Fix the coefficients or press Cancel")
 
 
-class CommandNewMotion(common.DocumentCommand):
+class CommandNewMotion(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path("RationalMotion_NewMotion"),
+        return {"Pixmap": icon_path("RationalMotion_NewMotion"),
                 "MenuText": "New rational motion",
                 "ToolTip": "Create a rational motion: choose order m and class k, then a "
                            "family or 'generic', and edit its coefficients (live preview)"}
 
-    @common.guarded("New rational motion")
+    @guarded("New rational motion")
     def Activated(self):
-        common.show_panel(lambda: MotionPanel(doc=FreeCAD.ActiveDocument))
+        show_panel(lambda: MotionPanel(doc=FreeCAD.ActiveDocument))
 
 
 COMMANDS = ["RationalMotion_NewMotion"]

@@ -10,7 +10,9 @@ measured deviation, and nothing is created.
 import FreeCAD
 import FreeCADGui
 
-from . import common
+from .resources import icon_path
+from .messages import guarded, message
+from .commands import DocumentCommand
 
 __all__ = ["CommandRecognize", "COMMANDS"]
 
@@ -27,37 +29,37 @@ def selected_face():
     return None
 
 
-class CommandRecognize(common.DocumentCommand):
+class CommandRecognize(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path("RationalMotion_Recognize"),
+        return {"Pixmap": icon_path("RationalMotion_Recognize"),
                 "MenuText": "Recognise Bewegfläche",
                 "ToolTip": "Recognise a selected B-spline face (e.g. from a STEP file) as a "
                            "Bewegfläche: create its rational motion, the profile and a "
                            "MotionSurface that is edited through the motion"}
 
-    @common.guarded("Recognise Bewegfläche")
+    @guarded("Recognise Bewegfläche")
     def Activated(self):
         from RationalMotion.app.recognition_object import make_recognition
         doc = FreeCAD.ActiveDocument
         source = selected_face()
         if source is None:
-            common.message("select one B-spline face (e.g. Face1 of an imported STEP shape) "
-                           "to recognise as a Bewegfläche", "warning")
+            message("select one B-spline face (e.g. Face1 of an imported STEP shape) "
+                    "to recognise as a Bewegfläche", "warning")
             return
         try:
             motion, profile, surface = make_recognition(doc, source)
         except ValueError as e:
-            common.message(str(e), "warning")
+            message(str(e), "warning")
             return
         src = source[0] if isinstance(source, tuple) else source
         if src.ViewObject is not None:
             src.ViewObject.Visibility = False
         FreeCADGui.Selection.clearSelection()
         FreeCADGui.Selection.addSelection(surface)
-        common.message(f"{profile.Source} is a Bewegfläche: {motion.Label} of order "
-                       f"{motion.Order}, class {motion.Class} (motion along "
-                       f"{profile.Direction}, deviation {profile.Deviation:.1e}); edit the "
-                       f"motion to change {surface.Label}", "info")
+        message(f"{profile.Source} is a Bewegfläche: {motion.Label} of order "
+                f"{motion.Order}, class {motion.Class} (motion along "
+                f"{profile.Direction}, deviation {profile.Deviation:.1e}); edit the "
+                f"motion to change {surface.Label}", "info")
 
 
 COMMANDS = ["RationalMotion_Recognize"]

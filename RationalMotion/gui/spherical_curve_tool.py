@@ -12,7 +12,9 @@ import FreeCADGui
 
 from RationalMotion.app import make
 from RationalMotion.app.spherical_curve import spherical_edge_motion
-from . import common
+from .resources import icon_path
+from .messages import guarded, message
+from .commands import DocumentCommand
 
 
 def selected_edge_and_face():
@@ -53,28 +55,28 @@ def make_spherical_motion(doc, edge, face=None, label=None):
     return obj, result
 
 
-class CommandSphericalCurve(common.DocumentCommand):
+class CommandSphericalCurve(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path("RationalMotion_SphericalCurve"),
+        return {"Pixmap": icon_path("RationalMotion_SphericalCurve"),
                 "MenuText": "Spherical motion from curve",
                 "ToolTip": "Folgerung 9: select a rational edge on a sphere (circle, arc or "
                            "one rational Bezier segment; optionally its spherical face) and "
                            "get the spherical rational motion whose trajectory it is"}
 
-    @common.guarded("Spherical motion from curve")
+    @guarded("Spherical motion from curve")
     def Activated(self):
         doc = FreeCAD.ActiveDocument
         try:
             edge, face, label = selected_edge_and_face()
         except ValueError as e:
-            common.message(str(e), "warning")
+            message(str(e), "warning")
             return
         doc.openTransaction("Spherical motion from curve")
         try:
             make_spherical_motion(doc, edge, face, label)
         except ValueError as e:
             doc.abortTransaction()
-            common.message(f"Spherical motion from curve: {e}", "warning")
+            message(f"Spherical motion from curve: {e}", "warning")
             return
         doc.commitTransaction()
         doc.recompute()

@@ -9,12 +9,19 @@ import FreeCAD
 import FreeCADGui
 
 from RationalMotion.app import make
-from RationalMotion.app.common import STATUS_OK, linked_shape
+from RationalMotion.app.recompute import STATUS_OK
+from RationalMotion.app.links import linked_shape
 from RationalMotion.app.surface_object import MODES
-from . import common
+from .resources import icon_path
+from .messages import message, guarded
+from .selection import is_shape_source, split_selection, require_motions
+from .motion_choosers import fill_motion_and_range, chosen_motion, checked_range
+from .commands import DocumentCommand
+from .task_panels import TaskPanel, show_panel
+from .view_providers import ViewProviderBase
 
 
-class ViewProviderMotionSurface(common.ViewProviderBase):
+class ViewProviderMotionSurface(ViewProviderBase):
     """View provider of a MotionSurface (saved files name this class)."""
     icon = "RationalMotion_Sweep"
 
@@ -34,7 +41,7 @@ def profiles_from_selection(others):
     profiles, rejected = [], []
     for sel in others:
         obj = sel.Object
-        if not common.is_shape_source(obj):
+        if not is_shape_source(obj):
             rejected.append(f"'{obj.Label}' has no shape")
             continue
         subs = [s for s in sel.SubElementNames if s.startswith("Edge")]
@@ -52,7 +59,7 @@ def profiles_from_selection(others):
     return profiles, rejected
 
 
-class SweepPanel(common.TaskPanel):
+class SweepPanel(TaskPanel):
     ui_file = "sweep.ui"
     transaction_name = "Create Bewegfläche"
 
@@ -61,10 +68,10 @@ class SweepPanel(common.TaskPanel):
         self.profiles = profiles
         self.created = []
         f = self.form
-        common.fill_motion_and_range(f, self.doc, motion)
+        fill_motion_and_range(f, self.doc, motion)
         names = [o.Label + (f" ({', '.join(s)})" if s else "") for o, s in profiles]
         f.profileLabel.setText("Profile: " + "; ".join(names))
-        from RationalMotion.app.common import preferences
+        from RationalMotion.app.preferences import preferences
         f.modeCombo.setCurrentIndex(MODES.index(preferences()["shape_mode"]))
         f.wholeCheck.toggled.connect(self.on_whole)
 
@@ -74,11 +81,11 @@ class SweepPanel(common.TaskPanel):
 
     def do_accept(self):
         f = self.form
-        motion = common.chosen_motion(f.motionCombo, self.doc)
+        motion = chosen_motion(f.motionCombo, self.doc)
         if motion is None:
             return False
         whole = f.wholeCheck.isChecked()
-        t_range = common.checked_range(f, whole)
+        t_range = checked_range(f, whole)
         if t_range is None:
             return False
         self.open_transaction()
@@ -90,31 +97,31 @@ class SweepPanel(common.TaskPanel):
             if s.Status != STATUS_OK:
                 bad.append(f"{s.Label}: {s.Status}")
         if bad:
-            common.message("\n".join(bad), "warning")
+            message("\n".join(bad), "warning")
         return True
 
 
-class CommandSweep(common.DocumentCommand):
+class CommandSweep(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path("RationalMotion_Sweep"),
+        return {"Pixmap": icon_path("RationalMotion_Sweep"),
                 "MenuText": "Bewegfläche",
                 "ToolTip": "Sweep the selected profile(s) (sketch, edges) under a rational "
                            "motion: the exact NURBS surface B(t).p(v)"}
 
-    @common.guarded("Bewegfläche")
+    @guarded("Bewegfläche")
     def Activated(self):
         doc = FreeCAD.ActiveDocument
-        motions, others = common.split_selection()
+        motions, others = split_selection()
         profiles, rejected = profiles_from_selection(others)
         if rejected:
-            common.message("ignored in the selection: " + "; ".join(rejected), "warning")
+            message("ignored in the selection: " + "; ".join(rejected), "warning")
         if not profiles:
-            common.message("select a profile first: a sketch, a wire or edges (and optionally "
-                           "the Motion)", "warning")
+            message("select a profile first: a sketch, a wire or edges (and optionally "
+                    "the Motion)", "warning")
             return
-        if not common.require_motions(doc):
+        if not require_motions(doc):
             return
-        common.show_panel(lambda: SweepPanel(profiles, motions[0] if motions else None, doc))
+        show_panel(lambda: SweepPanel(profiles, motions[0] if motions else None, doc))
 
 
 COMMANDS = ["RationalMotion_Sweep"]

@@ -7,12 +7,18 @@ import FreeCAD
 import FreeCADGui
 
 from RationalMotion.app import make
-from RationalMotion.app.common import STATUS_OK
+from RationalMotion.app.recompute import STATUS_OK
 from RationalMotion.app.trajectory_object import point_of
-from . import common
+from .resources import icon_path
+from .messages import message, guarded
+from .selection import split_selection, require_motions
+from .motion_choosers import fill_motion_and_range, chosen_motion, checked_range
+from .commands import DocumentCommand
+from .task_panels import TaskPanel, show_panel
+from .view_providers import ViewProviderBase
 
 
-class ViewProviderTrajectory(common.ViewProviderBase):
+class ViewProviderTrajectory(ViewProviderBase):
     """View provider of a Trajectory (saved files name this class)."""
     icon = "RationalMotion_Trajectory"
 
@@ -49,7 +55,7 @@ def points_from_selection(others):
     return points, rejected
 
 
-class TrajectoryPanel(common.TaskPanel):
+class TrajectoryPanel(TaskPanel):
     ui_file = "trajectory.ui"
     transaction_name = "Create trajectory"
 
@@ -58,17 +64,17 @@ class TrajectoryPanel(common.TaskPanel):
         self.points = points
         self.created = []
         f = self.form
-        common.fill_motion_and_range(f, self.doc, motion)
+        fill_motion_and_range(f, self.doc, motion)
         f.pointLabel.setText("Point: " + "; ".join(
             o.Label + (f".{s}" if s else "") for o, s in points))
 
     def do_accept(self):
         f = self.form
-        motion = common.chosen_motion(f.motionCombo, self.doc)
+        motion = chosen_motion(f.motionCombo, self.doc)
         if motion is None:
             return False
         whole = f.wholeCheck.isChecked()
-        t_range = common.checked_range(f, whole)
+        t_range = checked_range(f, whole)
         if t_range is None:
             return False
         self.open_transaction()
@@ -79,31 +85,31 @@ class TrajectoryPanel(common.TaskPanel):
             if tr.Status != STATUS_OK:
                 bad.append(f"{tr.Label}: {tr.Status}")
         if bad:
-            common.message("\n".join(bad), "warning")
+            message("\n".join(bad), "warning")
         return True
 
 
-class CommandTrajectory(common.DocumentCommand):
+class CommandTrajectory(DocumentCommand):
     def GetResources(self):
-        return {"Pixmap": common.icon_path("RationalMotion_Trajectory"),
+        return {"Pixmap": icon_path("RationalMotion_Trajectory"),
                 "MenuText": "Trajectory of vertex",
                 "ToolTip": "The exact trajectory (a rational curve of degree m) of the selected "
                            "vertex under a rational motion"}
 
-    @common.guarded("Trajectory")
+    @guarded("Trajectory")
     def Activated(self):
         doc = FreeCAD.ActiveDocument
-        motions, others = common.split_selection()
+        motions, others = split_selection()
         points, rejected = points_from_selection(others)
         if rejected:
-            common.message("ignored in the selection: " + "; ".join(rejected), "warning")
+            message("ignored in the selection: " + "; ".join(rejected), "warning")
         if not points:
-            common.message("select a vertex (or a point object) first, and optionally the "
-                           "Motion", "warning")
+            message("select a vertex (or a point object) first, and optionally the "
+                    "Motion", "warning")
             return
-        if not common.require_motions(doc):
+        if not require_motions(doc):
             return
-        common.show_panel(lambda: TrajectoryPanel(points, motions[0] if motions else None, doc))
+        show_panel(lambda: TrajectoryPanel(points, motions[0] if motions else None, doc))
 
 
 COMMANDS = ["RationalMotion_Trajectory"]

@@ -32,7 +32,7 @@ import RationalMotion as rm                                      # noqa: E402
 from RationalMotion import app                                   # noqa: E402
 from RationalMotion.app import part as P                         # noqa: E402
 from RationalMotion.app.motion_object import core_motion, world_pose  # noqa: E402
-from RationalMotion.app.common import is_motion                  # noqa: E402
+from RationalMotion.app.proxy import is_motion                  # noqa: E402
 from helpers import moved_point                                  # noqa: E402
 
 V = FreeCAD.Vector

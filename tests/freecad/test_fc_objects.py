@@ -35,7 +35,7 @@ if TESTS not in sys.path:
 import RationalMotion as rm                                   # noqa: E402
 from RationalMotion import app                                # noqa: E402
 from RationalMotion.app import part as P                      # noqa: E402
-from RationalMotion.app.common import link_sub_items          # noqa: E402
+from RationalMotion.app.links import link_sub_items          # noqa: E402
 from RationalMotion.app.motion_object import (MotionProxy, core_motion,  # noqa: E402
                                               COEFFICIENT_PROPERTIES)
 from RationalMotion.app.surface_object import MotionSurfaceProxy        # noqa: E402

@@ -2,7 +2,7 @@
 
 ``GuiHarness`` is a mixin for ``unittest.TestCase`` (not a test case itself, so that
 loading a suite module by name finds no extra tests): it activates the workbench,
-switches modal message boxes off (``common.DIALOGS = False``), opens a fresh document
+switches modal message boxes off (``messages.DIALOGS = False``), opens a fresh document
 per test and closes it with any task dialog left open, drives commands with a real
 selection (Gui.Selection) and checks at the end that no traceback reached the Report
 view.  The suites say what differs through class attributes and ``close_task_dialog``.
@@ -60,9 +60,9 @@ class GuiHarness:
         warnings.filterwarnings("default", category=PendingDeprecationWarning,
                                 module="RationalMotion")
         FreeCADGui.activateWorkbench("RationalMotionWorkbench")
-        from RationalMotion.gui import common
-        cls.common = common
-        common.DIALOGS = False
+        from RationalMotion.gui import messages, resources, task_panels
+        cls.messages, cls.resources, cls.task_panels = messages, resources, task_panels
+        messages.DIALOGS = False
         cls.report_start = len(report_text())
         if cls.TMP_PREFIX:
             cls.tmp = tempfile.mkdtemp(prefix=cls.TMP_PREFIX)
@@ -75,7 +75,7 @@ class GuiHarness:
     def setUp(self):
         self.doc = FreeCAD.newDocument(self.DOC_NAME)
         FreeCADGui.Selection.clearSelection()
-        self.common.MESSAGES.clear()
+        self.messages.MESSAGES.clear()
 
     def close_task_dialog(self):
         if FreeCADGui.Control.activeDialog():
@@ -88,7 +88,7 @@ class GuiHarness:
 
     # -- helpers ----------------------------------------------------------------------------
     def panel(self):
-        p = self.common.ACTIVE["panel"]
+        p = self.task_panels.ACTIVE["panel"]
         self.assertIsNotNone(p, "the command showed no task panel")
         self.assertTrue(FreeCADGui.Control.activeDialog())
         return p
@@ -102,7 +102,7 @@ class GuiHarness:
             else:
                 FreeCADGui.Selection.addSelection(item)
         if self.RESET_PANEL:
-            self.common.ACTIVE["panel"] = None
+            self.task_panels.ACTIVE["panel"] = None
         FreeCADGui.runCommand(name)
         process()
 
@@ -157,7 +157,7 @@ class GuiHarness:
             self.assertGreater(os.path.getsize(path), 10000)
 
     def assertNoUnexpected(self):
-        bad = [t for lvl, t in self.common.MESSAGES if " failed: " in t]
+        bad = [t for lvl, t in self.messages.MESSAGES if " failed: " in t]
         self.assertEqual(bad, [], "an unexpected exception reached the user")
 
     # -- finally ---------------------------------------------------------------------------------

@@ -5,8 +5,8 @@
 
 The three commands run with a real selection (Gui.Selection); their task
 panels are driven through their widgets and accepted.  Modal message boxes
-are off (``common.DIALOGS = False``); messages still reach the Report view and
-``common.MESSAGES``.  A top view of an envelope, its evolute and the animated
+are off (``messages.DIALOGS = False``); messages still reach the Report view and
+``messages.MESSAGES``.  A top view of an envelope, its evolute and the animated
 chain is saved to out/chains.png (and to docs/img/chains.png with
 RM_UPDATE_DOCS=1, so that a test run never modifies tracked files).
 """
@@ -48,7 +48,7 @@ class ChainGui(GuiHarness, unittest.TestCase):
 
     def close_task_dialog(self):
         if FreeCADGui.Control.activeDialog():
-            panel = self.common.ACTIVE["panel"]
+            panel = self.task_panels.ACTIVE["panel"]
             if panel is not None:
                 panel.reject()
             else:
@@ -93,9 +93,9 @@ class ChainGui(GuiHarness, unittest.TestCase):
             self.assertIn(word, obj.Status)
             self.assertTrue(obj.Shape.isValid())                 # the last good edge stays
             self.assertEqual(f.degreeLabel.text(), "-")
-        self.common.MESSAGES.clear()
+        self.messages.MESSAGES.clear()
         self.assertFalse(p.accept())
-        self.assertTrue(any("could not read" in t for _, t in self.common.MESSAGES))
+        self.assertTrue(any("could not read" in t for _, t in self.messages.MESSAGES))
         self.set_cell(p, 1, 1, "3")
         self.assertEqual(obj.Status, "OK", obj.Status)
         f.linkTable.selectRow(1)
@@ -214,10 +214,10 @@ class ChainGui(GuiHarness, unittest.TestCase):
         p3.reject()
         self.assertIsNone(self.doc.getObject(name))
         # no selection: a message, no panel
-        self.common.MESSAGES.clear()
+        self.messages.MESSAGES.clear()
         self.run_command("RationalMotion_Evolutoid")
-        self.assertIsNone(self.common.ACTIVE["panel"])
-        self.assertTrue(any("select a chain envelope" in t for _, t in self.common.MESSAGES))
+        self.assertIsNone(self.task_panels.ACTIVE["panel"])
+        self.assertTrue(any("select a chain envelope" in t for _, t in self.messages.MESSAGES))
         # double-click edits; Cancel restores beta
         p4 = self.edit_panel(ev)
         p4.form.betaSpin.setValue(30.0)
@@ -308,10 +308,10 @@ class ChainGui(GuiHarness, unittest.TestCase):
         # no envelope in a document: a message
         other = FreeCAD.newDocument("ChainGuiEmpty")
         try:
-            self.common.MESSAGES.clear()
+            self.messages.MESSAGES.clear()
             self.run_command("RationalMotion_AnimateChain")
-            self.assertIsNone(self.common.ACTIVE["panel"])
-            self.assertTrue(any("no chain envelope" in t for _, t in self.common.MESSAGES))
+            self.assertIsNone(self.task_panels.ACTIVE["panel"])
+            self.assertTrue(any("no chain envelope" in t for _, t in self.messages.MESSAGES))
         finally:
             FreeCAD.closeDocument(other.Name)
             FreeCAD.setActiveDocument(self.doc.Name)

@@ -12,7 +12,7 @@ into the open panel's line edits, set its spin boxes, combo boxes, check boxes a
 accept, cancel, undo, redo, recompute, delete the linked sketch (with the panel open or
 not), close the document with a panel open (and go on in a new document).
 
-After every step: no unexpected exception reached the user (``common.MESSAGES`` has no
+After every step: no unexpected exception reached the user (``messages.MESSAGES`` has no
 "... failed: ..."), no half-built object (every FeaturePython has its proxy, a Status and
 a view provider with its proxy), no pending transaction once no panel is open, and a
 created object whose panel was cancelled is gone.  At the end of each sequence the Report
@@ -78,7 +78,7 @@ class GuiFuzz(GuiHarness, unittest.TestCase):
         FreeCADGui.SendMsgToActiveView("ViewFit")
 
     def close_task_dialog(self):
-        p = self.common.ACTIVE["panel"]
+        p = self.task_panels.ACTIVE["panel"]
         if p is not None:
             p.reject()
         super().close_task_dialog()
@@ -164,7 +164,7 @@ class GuiFuzz(GuiHarness, unittest.TestCase):
             process()
 
     def step(self, rng, log, created):
-        panel = self.common.ACTIVE["panel"]
+        panel = self.task_panels.ACTIVE["panel"]
         r = rng.random()
         if panel is not None and r < 0.35:
             log.append("type")
@@ -188,7 +188,7 @@ class GuiFuzz(GuiHarness, unittest.TestCase):
             log.append(f"command {cmd} on {names}")
             before = {o.Name for o in self.doc.Objects}
             self.run_command(cmd, *sel)
-            p = self.common.ACTIVE["panel"]
+            p = self.task_panels.ACTIVE["panel"]
             if p is not None and getattr(p, "created", False) and p.obj_alive():
                 if p.obj.Name not in before:
                     created[id(p)] = p.obj.Name
@@ -212,12 +212,12 @@ class GuiFuzz(GuiHarness, unittest.TestCase):
             log.append("close the document" + (" (panel open)" if panel else ""))
             FreeCAD.closeDocument(self.doc.Name)
             process(0.1)
-            stale = self.common.ACTIVE["panel"]
+            stale = self.task_panels.ACTIVE["panel"]
             if stale is not None:       # a macro may still call the panel: it must cope
                 self.assertFalse(stale.doc_alive())
                 stale.reject()
                 process()
-                self.assertIsNone(self.common.ACTIVE["panel"])
+                self.assertIsNone(self.task_panels.ACTIVE["panel"])
             self.assertFalse(FreeCADGui.Control.activeDialog(),
                              "a task dialog stayed open after its document closed")
             self.doc = FreeCAD.newDocument(self.DOC_NAME)
@@ -226,7 +226,7 @@ class GuiFuzz(GuiHarness, unittest.TestCase):
 
     def check(self, log):
         where = "\n".join(log[-12:])
-        bad = [t for lvl, t in self.common.MESSAGES if " failed: " in t]
+        bad = [t for lvl, t in self.messages.MESSAGES if " failed: " in t]
         self.assertEqual(bad, [], f"an unexpected exception reached the user after:\n{where}")
         if self.doc.Name not in FreeCAD.listDocuments():
             return
@@ -242,7 +242,7 @@ class GuiFuzz(GuiHarness, unittest.TestCase):
                 self.assertIsNotNone(getattr(o.ViewObject, "Proxy", None),
                                      f"{o.Name}: view provider without proxy\n{where}")
         if not FreeCADGui.Control.activeDialog():
-            self.assertIsNone(self.common.ACTIVE["panel"], f"a panel is recorded as open but "
+            self.assertIsNone(self.task_panels.ACTIVE["panel"], f"a panel is recorded as open but "
                               f"no dialog shows after:\n{where}")
             if getattr(self.doc, "HasPendingTransaction", False):
                 KNOWN_SEEN.append(("pending-transaction-after-cancel", where))

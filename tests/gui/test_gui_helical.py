@@ -68,7 +68,7 @@ class HelicalGui(GuiHarness, unittest.TestCase):
 
     def test_02_cancel_and_empty_selection(self):
         self.run_command("RationalMotion_Helical")
-        self.assertTrue(any("select a profile" in t for _, t in self.common.MESSAGES))
+        self.assertTrue(any("select a profile" in t for _, t in self.messages.MESSAGES))
         sk = self.sketch()
         self.run_command("RationalMotion_Helical", sk)
         p = self.panel()

@@ -70,7 +70,7 @@ class MotionInputGui(GuiHarness, unittest.TestCase):
         process(0.4)
         self.assertIn("Study condition", f.inputStatusLabel.text())
         self.assertFalse(p.accept())                        # the panel stays open
-        self.assertTrue(any("Study" in t for _, t in self.common.MESSAGES))
+        self.assertTrue(any("Study" in t for _, t in self.messages.MESSAGES))
         p.reject()
         self.assertNoUnexpected()
 
@@ -86,14 +86,14 @@ class MotionInputGui(GuiHarness, unittest.TestCase):
         self.assertIn("RationalMotion_SphericalCurve", FreeCADGui.listCommands())
         self.run_command("RationalMotion_SphericalCurve", (feat, "Edge1"))
         made = [o for o in self.doc.Objects if o.Name.startswith("SphericalMotion")]
-        self.assertEqual(len(made), 1, self.common.MESSAGES)
+        self.assertEqual(len(made), 1, self.messages.MESSAGES)
         m = made[0]
         self.assertEqual((m.Order, m.Class, m.Status), (4, 2, "OK"))
         self.assertIn("spherical", m.Classification)
         # nothing selected: a warning, no object
-        self.common.MESSAGES.clear()
+        self.messages.MESSAGES.clear()
         self.run_command("RationalMotion_SphericalCurve")
-        self.assertTrue(any("exactly one edge" in t for _, t in self.common.MESSAGES))
+        self.assertTrue(any("exactly one edge" in t for _, t in self.messages.MESSAGES))
         self.doc.undo()
         self.assertEqual([o for o in self.doc.Objects if o.Name.startswith("Spherical")], [])
         self.assertNoUnexpected()
@@ -217,7 +217,7 @@ class KeyframeGui(GuiHarness, unittest.TestCase):
         lcs = self.lcs()
         group = self.doc.addObject("App::DocumentObjectGroup", "Group")
         self.run_command("RationalMotion_KeyframeMotion", lcs[0], group)
-        self.assertTrue(any("Group: no Placement" in t for _, t in self.common.MESSAGES))
+        self.assertTrue(any("Group: no Placement" in t for _, t in self.messages.MESSAGES))
         p = self.panel()
         self.assertEqual(p.form.keyframeList.count(), 1)
         self.assertIn("at least 2 poses", p.form.resultLabel.text())

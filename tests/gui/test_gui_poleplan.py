@@ -5,8 +5,8 @@
 
 The two commands run with a real selection (Gui.Selection); their task panels
 are driven through their widgets and accepted.  Modal message boxes are off
-(``common.DIALOGS = False``); messages still reach the Report view and
-``common.MESSAGES``.  A top view of a pole plan is saved to out/poleplan.png
+(``messages.DIALOGS = False``); messages still reach the Report view and
+``messages.MESSAGES``.  A top view of a pole plan is saved to out/poleplan.png
 and docs/img/poleplan.png.
 """
 import os
@@ -83,7 +83,7 @@ class PolePlanGui(GuiHarness, unittest.TestCase):
         self.assertIn("A, term 2", f.statusLabel.text())
         self.assertIn("A, term 2", obj.Status)
         self.assertFalse(p.accept())
-        self.assertTrue(any("A, term 2" in t for _, t in self.common.MESSAGES))
+        self.assertTrue(any("A, term 2" in t for _, t in self.messages.MESSAGES))
         # a constant a(t): no pole
         self.type_text(f.aEdit, "3")
         self.assertIn("constant", f.statusLabel.text())
@@ -235,7 +235,7 @@ class PolePlanGui(GuiHarness, unittest.TestCase):
             b0, b1 = complex(*rng.uniform(-3, 3, 2)), complex(*rng.uniform(-1, 1, 2))
             objs.append(self.eo.make_equiform_motion(self.doc, [1, c], [b0, b1], name=f"G{k}"))
         self.run_command("RationalMotion_PolePlan", *objs)
-        self.assertTrue(any("at most 8" in t for _, t in self.common.MESSAGES))
+        self.assertTrue(any("at most 8" in t for _, t in self.messages.MESSAGES))
         p = self.panel()
         plan, f = p.obj, p.form
         self.assertEqual(len(plan.Motions), 9)
@@ -245,9 +245,9 @@ class PolePlanGui(GuiHarness, unittest.TestCase):
         self.assertIn("color", f.statusLabel.styleSheet())
         self.assertIn("remove 1", f.countLabel.text())
         self.assertTrue(plan.Shape.isNull())
-        self.common.MESSAGES.clear()
+        self.messages.MESSAGES.clear()
         self.assertFalse(p.accept())                     # refused, with the reason
-        self.assertTrue(any("at most 8" in t for _, t in self.common.MESSAGES))
+        self.assertTrue(any("at most 8" in t for _, t in self.messages.MESSAGES))
         f.motionList.item(8).setCheckState(QtCore.Qt.Unchecked)
         process()
         self.assertEqual(plan.Status, "OK", plan.Status)
@@ -258,8 +258,8 @@ class PolePlanGui(GuiHarness, unittest.TestCase):
 
     def test_31_no_motion_in_document(self):
         self.run_command("RationalMotion_PolePlan")
-        self.assertIsNone(self.common.ACTIVE["panel"])
-        self.assertTrue(any("no equiform motion" in t for _, t in self.common.MESSAGES))
+        self.assertIsNone(self.task_panels.ACTIVE["panel"])
+        self.assertTrue(any("no equiform motion" in t for _, t in self.messages.MESSAGES))
 
     def test_40_save_reopen_in_gui(self):
         ms = self.motions()

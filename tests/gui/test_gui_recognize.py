@@ -62,7 +62,7 @@ class RecognizeGui(GuiHarness, unittest.TestCase):
                 d = surface.Shape.distToShape(Part.Vertex(face.valueAt(u, v)))[0]
                 self.assertLess(d, 1e-7)
         self.assertFalse(src.ViewObject.Visibility)
-        self.assertTrue(any("is a Bewegfläche" in t for _, t in self.common.MESSAGES))
+        self.assertTrue(any("is a Bewegfläche" in t for _, t in self.messages.MESSAGES))
         self.assertEqual([s.Object for s in FreeCADGui.Selection.getSelectionEx()], [surface])
         self.doc.undo()
         self.assertEqual(len(self.doc.Objects), n)
@@ -81,14 +81,14 @@ class RecognizeGui(GuiHarness, unittest.TestCase):
         for sel, words in (((box, "Face1"), "B-spline"), ((loft, "Face1"), "deviation"),
                            (None, "select one B-spline face")):
             with self.subTest(words=words):
-                self.common.MESSAGES.clear()
+                self.messages.MESSAGES.clear()
                 if sel is None:
                     self.run_command(COMMAND)
                 else:
                     self.run_command(COMMAND, sel)
                 self.assertNoUnexpected()
-                self.assertTrue(any(words in t for lvl, t in self.common.MESSAGES
-                                    if lvl == "warning"), self.common.MESSAGES)
+                self.assertTrue(any(words in t for lvl, t in self.messages.MESSAGES
+                                    if lvl == "warning"), self.messages.MESSAGES)
                 self.assertEqual(len(self.doc.Objects), n)
 
     def test_30_classify_shows_the_split(self):
@@ -131,7 +131,7 @@ class RecognizeGui(GuiHarness, unittest.TestCase):
         process()
         self.assertNoUnexpected()
         self.assertEqual(len(self.doc.Objects), n)
-        self.assertTrue(any(lvl == "warning" for lvl, _ in self.common.MESSAGES))
+        self.assertTrue(any(lvl == "warning" for lvl, _ in self.messages.MESSAGES))
 
     def test_31_classify_split_of_a_spline_motion(self):
         """A KeyframeMotion (spline motion): the panel says the spherical part is piecewise

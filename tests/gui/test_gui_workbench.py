@@ -5,8 +5,8 @@
 
 Every command runs with a real selection (Gui.Selection) and its task panel is
 accepted (or rejected) through the panel object FreeCAD shows.  Modal message
-boxes are switched off (``common.DIALOGS = False``); the messages still reach
-the Report view and ``common.MESSAGES``.  A screenshot of a Bewegfläche is
+boxes are switched off (``messages.DIALOGS = False``); the messages still reach
+the Report view and ``messages.MESSAGES``.  A screenshot of a Bewegfläche is
 saved to out/gui/ as evidence.
 """
 import os
@@ -44,7 +44,7 @@ def make_sketch(doc, name="Profile"):
 
 class WorkbenchGui(GuiHarness, unittest.TestCase):
     DOC_NAME = "RMGui"
-    RESET_PANEL = False         # run_command leaves common.ACTIVE["panel"] as it is
+    RESET_PANEL = False         # run_command leaves task_panels.ACTIVE["panel"] as it is
 
     @classmethod
     def setUpClass(cls):
@@ -52,8 +52,8 @@ class WorkbenchGui(GuiHarness, unittest.TestCase):
         os.makedirs(OUT, exist_ok=True)
 
     def close_task_dialog(self):
-        if self.common.ACTIVE["panel"] is not None:
-            self.common.ACTIVE["panel"].reject()
+        if self.task_panels.ACTIVE["panel"] is not None:
+            self.task_panels.ACTIVE["panel"].reject()
         super().close_task_dialog()
 
     # -- helpers (panel, run_command, assertNoUnexpected: guitest.GuiHarness) -------------------
@@ -83,7 +83,7 @@ class WorkbenchGui(GuiHarness, unittest.TestCase):
         self.assertIn("Rational Motion", menus)
 
     def test_01_preferences_page(self):
-        form = self.common.load_ui("preferences.ui")
+        form = self.resources.load_ui("preferences.ui")
         entries = {w.property("prefEntry") for w in form.findChildren(QtGui.QWidget)
                    if w.property("prefEntry")}
         entries = {bytes(e.data()).decode() if hasattr(e, "data") else str(e) for e in entries}
@@ -103,7 +103,7 @@ class WorkbenchGui(GuiHarness, unittest.TestCase):
         QtCore.QTimer.singleShot(300, inspect_and_close)
         FreeCADGui.showPreferences("Rational Motion")
         self.assertTrue(found.get("spin"), "the Rational Motion preference page did not load")
-        from RationalMotion.app.common import preferences, PARAM_PATH
+        from RationalMotion.app.preferences import preferences, PARAM_PATH
         p = FreeCAD.ParamGet(PARAM_PATH)
         p.SetFloat("DefaultTStart", -2.0)
         try:
@@ -141,7 +141,7 @@ class WorkbenchGui(GuiHarness, unittest.TestCase):
         process(0.4)                                                # typing paused
         self.assertIn("D1", obj.Status)
         self.assertFalse(p.accept())
-        self.assertTrue(any("D1" in t for _, t in self.common.MESSAGES))
+        self.assertTrue(any("D1" in t for _, t in self.messages.MESSAGES))
         f.d1Edit.setText("0, 1")
         f.d1Edit.textEdited.emit("0, 1")
         process(0.4)
@@ -226,25 +226,25 @@ class WorkbenchGui(GuiHarness, unittest.TestCase):
     def test_21_sweep_bad_selections(self):
         sk = make_sketch(self.doc)
         self.run_command("RationalMotion_Sweep", sk)            # no motion in the document
-        self.assertIsNone(self.common.ACTIVE["panel"])
-        self.assertTrue(any("no motion" in t for _, t in self.common.MESSAGES))
+        self.assertIsNone(self.task_panels.ACTIVE["panel"])
+        self.assertTrue(any("no motion" in t for _, t in self.messages.MESSAGES))
         self.new_motion()
-        self.common.MESSAGES.clear()
+        self.messages.MESSAGES.clear()
         self.run_command("RationalMotion_Sweep")                 # nothing selected
-        self.assertIsNone(self.common.ACTIVE["panel"])
-        self.assertTrue(any("select a profile" in t for _, t in self.common.MESSAGES))
+        self.assertIsNone(self.task_panels.ACTIVE["panel"])
+        self.assertTrue(any("select a profile" in t for _, t in self.messages.MESSAGES))
         pts = self.doc.addObject("Sketcher::SketchObject", "Points")
         pts.addGeometry(Part.Point(V(1, 1, 0)))
         self.doc.recompute()
-        self.common.MESSAGES.clear()
+        self.messages.MESSAGES.clear()
         self.run_command("RationalMotion_Sweep", pts)            # a sketch without edges
-        self.assertIsNone(self.common.ACTIVE["panel"])
+        self.assertIsNone(self.task_panels.ACTIVE["panel"])
         self.assertTrue(any("needs edges" in t or "no edges" in t
-                            for _, t in self.common.MESSAGES), self.common.MESSAGES)
+                            for _, t in self.messages.MESSAGES), self.messages.MESSAGES)
         # a range through infinity: created, marked invalid, the user is told
         from RationalMotion.app import make
         cd = make.make_motion(self.doc, "cubic_darboux")
-        self.common.MESSAGES.clear()
+        self.messages.MESSAGES.clear()
         self.run_command("RationalMotion_Sweep", sk, cd)
         p = self.panel()
         p.form.tStartSpin.setValue(0.0)
@@ -252,7 +252,7 @@ class WorkbenchGui(GuiHarness, unittest.TestCase):
         p.accept()
         s = p.created[0]
         self.assertIn("Invalid", s.Status)
-        self.assertTrue(any("infinity" in t for _, t in self.common.MESSAGES))
+        self.assertTrue(any("infinity" in t for _, t in self.messages.MESSAGES))
         self.assertNoUnexpected()
 
     # -- Trajectory -----------------------------------------------------------------------------
@@ -269,10 +269,10 @@ class WorkbenchGui(GuiHarness, unittest.TestCase):
         self.assertEqual(tr.Shape.Edges[0].Curve.Degree, 3)
         self.assertEqual(tr.ViewObject.Proxy.__class__.__name__, "ViewProviderTrajectory")
         self.assertEqual(self.doc.UndoNames[0], "Create trajectory")
-        self.common.MESSAGES.clear()
+        self.messages.MESSAGES.clear()
         self.run_command("RationalMotion_Trajectory", (sk, "Edge1"))   # an edge, not a vertex
-        self.assertIsNone(self.common.ACTIVE["panel"])
-        self.assertTrue(any("not a vertex" in t for _, t in self.common.MESSAGES))
+        self.assertIsNone(self.task_panels.ACTIVE["panel"])
+        self.assertTrue(any("not a vertex" in t for _, t in self.messages.MESSAGES))
         self.assertNoUnexpected()
 
     # -- Classify -------------------------------------------------------------------------------
@@ -321,10 +321,10 @@ class WorkbenchGui(GuiHarness, unittest.TestCase):
         p.accept()                                  # OK keeps it, one undo step
         self.assertFalse(same_placement(box.Placement, p0, 1e-6))
         self.assertEqual(self.doc.UndoNames[0], "Animate")
-        self.common.MESSAGES.clear()
+        self.messages.MESSAGES.clear()
         self.run_command("RationalMotion_Animate", m)   # nothing to move
-        self.assertIsNone(self.common.ACTIVE["panel"])
-        self.assertTrue(self.common.MESSAGES)
+        self.assertIsNone(self.task_panels.ACTIVE["panel"])
+        self.assertTrue(self.messages.MESSAGES)
         self.assertNoUnexpected()
 
     # -- Axodes ---------------------------------------------------------------------------------
@@ -339,10 +339,10 @@ class WorkbenchGui(GuiHarness, unittest.TestCase):
         self.assertEqual(len(ax.Shape.Faces), 2)
         self.assertEqual(ax.ViewObject.Proxy.__class__.__name__, "ViewProviderAxodes")
         dar = self.new_motion("darboux")
-        self.common.MESSAGES.clear()
+        self.messages.MESSAGES.clear()
         self.run_command("RationalMotion_Axodes", dar)      # not spherical
-        self.assertIsNone(self.common.ACTIVE["panel"])
-        self.assertTrue(any("not spherical" in t for _, t in self.common.MESSAGES))
+        self.assertIsNone(self.task_panels.ACTIVE["panel"])
+        self.assertTrue(any("not spherical" in t for _, t in self.messages.MESSAGES))
         self.assertNoUnexpected()
 
     # -- persistence of view providers ---------------------------------------------------------------
