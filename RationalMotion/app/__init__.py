@@ -11,15 +11,30 @@ The console API for macros::
 ``to_face``, ``to_edge``, ``to_shape`` and ``profile_from_shape`` (from
 :mod:`.part`) convert between the pure-core NURBS and Part shapes.
 """
-from .make import make_motion, make_sweep, make_trajectory, make_axodes  # noqa: F401
-from .part import to_face, to_edge, to_shape, profile_from_shape  # noqa: F401
-from .equiform_objects import make_equiform_motion, make_pole_plan  # noqa: F401
-from .chain_objects import make_chain_envelope, make_evolutoid  # noqa: F401
-from .recognition_object import make_recognition  # noqa: F401
-from .make import make_keyframe_motion, make_helical_sweep  # noqa: F401
+import importlib
 
-__all__ = ["make_motion", "make_sweep", "make_trajectory", "make_axodes",
-           "to_face", "to_edge", "to_shape", "profile_from_shape",
-           "make_equiform_motion", "make_pole_plan", "make_chain_envelope", "make_evolutoid",
-           "make_recognition", "make_keyframe_motion",
-           "make_helical_sweep"]
+# name -> submodule; loaded on first use, so `import RationalMotion.app` stays light (the
+# chain, pole-plan and design objects cost a few hundred ms nobody needs for a first
+# Bewegfläche).  Saved files name the proxies' own modules, which import as before.
+_LAZY = {
+    "make_motion": "make", "make_sweep": "make", "make_trajectory": "make",
+    "make_axodes": "make", "make_keyframe_motion": "make", "make_helical_sweep": "make",
+    "to_face": "part", "to_edge": "part", "to_shape": "part", "profile_from_shape": "part",
+    "make_equiform_motion": "equiform_objects", "make_pole_plan": "equiform_objects",
+    "make_chain_envelope": "chain_objects", "make_evolutoid": "chain_objects",
+    "make_recognition": "recognition_object",
+}
+
+__all__ = list(_LAZY)
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        value = getattr(importlib.import_module(f"{__name__}.{_LAZY[name]}"), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))
