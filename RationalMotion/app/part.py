@@ -987,21 +987,28 @@ def _edge_deviation(edge, curve: NurbsCurve, size):
     if same <= EXACT_RTOL * size:
         return same
     geom = edge.Curve
-    dev = 0.0
-    for p in pts:
-        v = _vec(p)
-        try:
-            dist = (geom.value(geom.parameter(v)) - v).Length
-        except Exception:            # no projection for this curve type: use the edge
-            dist = edge.distToShape(Part.Vertex(v))[0]
-        dev = max(dev, dist)
+    if isinstance(geom, Part.Circle):    # circles and arcs: the distance in closed form
+        c, n = geom.Center, geom.Axis
+        d = pts - np.array([c.x, c.y, c.z])
+        h = d @ (np.array([n.x, n.y, n.z]) / n.Length)
+        rho = np.sqrt(np.maximum(np.einsum("ij,ij->i", d, d) - h * h, 0.0))
+        dev = float(np.max(np.hypot(rho - geom.Radius, h)))
+    else:
+        dev = 0.0
+        for p in pts:
+            v = _vec(p)
+            try:
+                dist = (geom.value(geom.parameter(v)) - v).Length
+            except Exception:            # no projection for this curve type: use the edge
+                dist = edge.distToShape(Part.Vertex(v))[0]
+            dev = max(dev, dist)
     p0, p1 = _vec(pts[0]), _vec(pts[-1])
     e0, e1 = edge.valueAt(ea), edge.valueAt(eb)
     dev = max(dev, min(max((p0 - e0).Length, (p1 - e1).Length),
                        max((p0 - e1).Length, (p1 - e0).Length)))
     # the samples must cover the edge, not another part of its base curve
     mid = edge.valueAt(0.5 * (ea + eb))
-    dense = curve.evaluate(np.linspace(a, b, 401))
+    dense = curve.evaluate(np.linspace(a, b, 201))     # spacing well below edge.Length / 200
     near = float(np.min(np.linalg.norm(dense - np.array([mid.x, mid.y, mid.z]), axis=1)))
     if near > edge.Length / 200 + 1e-9 * size:     # far beyond the sample spacing
         dev = max(dev, near)
