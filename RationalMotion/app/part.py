@@ -979,7 +979,9 @@ def _edge_deviation(edge, curve: NurbsCurve, size):
     spans = sorted(set(float(k) for k in curve.knots))
     us = np.unique(np.concatenate([np.linspace(s0, s1, 6) for s0, s1 in
                                    zip(spans[:-1], spans[1:])]))
-    pts = curve.evaluate(us)
+    grid = np.linspace(a, b, 201)            # dense: spacing well below edge.Length / 200
+    both = curve.evaluate(np.concatenate([us, grid]))    # one evaluation for both uses
+    pts, dense = both[:len(us)], both[len(us):]
     ea, eb = edge.ParameterRange
     same = max((edge.valueAt(float(u)) - _vec(p)).Length for u, p in zip(us, pts)) \
         if (abs(ea - a) <= 1e-12 * max(1, abs(a)) and abs(eb - b) <= 1e-12 * max(1, abs(b))) \
@@ -1008,7 +1010,6 @@ def _edge_deviation(edge, curve: NurbsCurve, size):
                        max((p0 - e1).Length, (p1 - e0).Length)))
     # the samples must cover the edge, not another part of its base curve
     mid = edge.valueAt(0.5 * (ea + eb))
-    dense = curve.evaluate(np.linspace(a, b, 201))     # spacing well below edge.Length / 200
     near = float(np.min(np.linalg.norm(dense - np.array([mid.x, mid.y, mid.z]), axis=1)))
     if near > edge.Length / 200 + 1e-9 * size:     # far beyond the sample spacing
         dev = max(dev, near)
