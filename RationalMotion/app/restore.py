@@ -33,6 +33,12 @@ SIGNATURES = {
                       {"Links", "Offset", "WholeCurve", "PhiStart", "PhiEnd", "Degree"}),
     "Evolutoid": ("RationalMotion.app.chain_objects", "EvolutoidProxy",
                   {"Source", "Beta", "Iterations", "Tolerance", "Exact", "Degree"}),
+    "KeyframeMotion": ("RationalMotion.app.keyframe_object", "KeyframeMotionProxy",
+                       {"Keyframes", "Poses", "Kind", "Continuity", "Closed",
+                        "Parametrization"}),
+    "HelicalSweep": ("RationalMotion.app.helical_object", "HelicalSweepProxy",
+                     {"Profile", "AxisSource", "Pitch", "Handedness", "Tolerance",
+                      "AxialError"}),
 }
 
 

@@ -3,7 +3,8 @@
     freecadcmd -P tests/freecad -t test_fc_no_workbench -M .
 
 A document with every RationalMotion object type (Motion, MotionSurface in faces, shell
-and solid mode, Trajectory, Axodes, EquiformMotion, PolePlan, ChainEnvelope, Evolutoid)
+and solid mode, Trajectory, Axodes, EquiformMotion, PolePlan, ChainEnvelope, Evolutoid,
+KeyframeMotion with a MotionSurface on it, HelicalSweep)
 is built and saved here, with the workbench.  A second ``freecadcmd`` (a subprocess) then
 opens it where RationalMotion cannot be imported: no ``-M``, a clean HOME (so an empty
 user Mod folder: ~/.FreeCAD on 0.20, ~/.local/share/FreeCAD on 1.0, XDG_* unset), no
@@ -164,8 +165,17 @@ def build_document(path):
     plan = app.make_pole_plan(doc, [m1, m2], t=0.25, name="PolePlan")
     env = app.make_chain_envelope(doc, [(1, -1, 0)], name="ChainEnvelope")
     evo = app.make_evolutoid(doc, env, 1.2, name="Evolutoid")
+    poses = [FreeCAD.Placement(V(0, 0, 0), FreeCAD.Rotation()),
+             FreeCAD.Placement(V(3, 0, 1), FreeCAD.Rotation(V(0, 0, 1), 60)),
+             FreeCAD.Placement(V(4, 3, 2), FreeCAD.Rotation(V(1, 0, 0), 40))]
+    keys = app.make_keyframe_motion(doc, poses, kind="spline", continuity=2,
+                                    name="Keyframes")
+    keyed = app.make_sweep(doc, keys, closed, mode="faces", name="KeyedSurface")
+    helix = app.make_helical_sweep(doc, closed, pitch=1.0, turns=1, tolerance=1e-6,
+                                   mode="faces", name="Helical")
     doc.recompute()
-    objs = [motion, faces, shell, solid, traj, sph, axodes, m1, m2, plan, env, evo]
+    objs = [motion, faces, shell, solid, traj, sph, axodes, m1, m2, plan, env, evo,
+            keys, keyed, helix]
     for o in objs:
         status = getattr(o, "Status", "OK")
         assert status.startswith("OK"), f"{o.Name}: {status}"
