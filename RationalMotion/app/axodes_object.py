@@ -19,8 +19,14 @@ WHICH = ["both", "fixed", "moving"]
 
 def axode_surfaces(motion_obj, t_range, length, time, which="both"):
     """World-coordinate NurbsSurfaces of the axodes (fixed first)."""
+    import RationalMotion as rm
     from RationalMotion import spherical
     M = core_motion(motion_obj)
+    if not isinstance(M, rm.Motion):        # a spline KeyframeMotion (rm.design.SplineMotion)
+        raise ValueError(f"'{motion_obj.Label}' is a spline keyframe motion: it has no single "
+                         "polynomial rotation part, and axodes need a spherical rational "
+                         "Motion; set its Kind to 'polynomial' (one spherical motion through "
+                         "keyframes about one fixed point) or link a spherical Motion")
     fixed, moving = spherical.axodes(M, t_range, length=float(length))
     R, tr = frame(motion_obj)
     Rt, tt = M.pose(float(time))

@@ -940,7 +940,10 @@ def _reverse_curve(c: NurbsCurve) -> NurbsCurve:
 
 def _clamped_bspline(edge):
     """A clamped, non-periodic Part.BSplineCurve over the edge's parameter range."""
-    nshape = edge.toNurbs()
+    # OCC 7.8 (FreeCAD 1.0): toNurbs of a B-spline edge that carries a display mesh
+    # (the GUI tessellates every shown shape) gives an edge whose curve cannot be read;
+    # a copy has no mesh
+    nshape = edge.copy().toNurbs()
     if len(nshape.Edges) != 1:
         raise ValueError(f"toNurbs() gave {len(nshape.Edges)} edges for one edge")
     ne = nshape.Edges[0]

@@ -260,6 +260,49 @@ class KeyframeTest(unittest.TestCase):
         surf = app.make_sweep(self.doc, k, self.circle())
         self.assertTrue(surf.Status.startswith("Invalid"), surf.Status)
 
+    def test_axodes_need_a_polynomial_keyframe_motion(self):
+        # keyframes turning about the origin: the polynomial interpolant is spherical
+        for o, angle in zip(self.lcs, (0, 40, 80, 130)):
+            o.Placement = FreeCAD.Placement(V(0, 0, 0), R(V(0, 1, 1), angle))
+        k = app.make_keyframe_motion(self.doc, self.lcs[:4])
+        a = app.make_axodes(self.doc, k)
+        self.doc.recompute()
+        self.assertIn("is a spline keyframe motion", a.Status)
+        self.assertIn("set its Kind to 'polynomial'", a.Status)
+        self.assertTrue(a.Shape.isNull())                 # nothing half built
+        k.Kind = "polynomial"
+        self.doc.recompute()
+        self.assertEqual((k.Status, a.Status), ("OK", "OK"))
+        self.assertEqual(len(a.Shape.Faces), 2)
+        # both cones contain the instantaneous axis at Time (seed 000 §6): its direction
+        # from two poses of the motion close to Time, by FreeCAD's rotation algebra
+        t, h = a.Time, 1e-5
+        turn = world_pose(k, t + h).Rotation.multiply(world_pose(k, t - h).Rotation.inverted())
+        axis = turn.Axis
+        side = axis.cross(V(1, 0, 0) if abs(axis.x) < 0.9 else V(0, 1, 0))
+        r = 0.05 * a.Length.Value
+        for face in a.Shape.Faces:
+            on = min(face.distToShape(Part.Vertex(axis * s))[0] for s in (r, -r))
+            self.assertLess(on, 1e-6 * r)
+            off = face.distToShape(Part.Vertex(V(0, 0, 0) + side.normalize() * r))[0]
+            self.assertGreater(off, 1e-3 * r)            # the check can fail
+
+    def test_displayed_bspline_edge_converts(self):
+        # the GUI tessellates every shown edge; on OCC 7.8 (FreeCAD 1.0) toNurbs of such a
+        # B-spline edge gave an unreadable curve ("OCC could not convert it to a B-spline")
+        S = rm.motions.spherical(k=2, seed=1)
+        c = S.trajectory((0, 0, 3), t_range=(0, 1))
+        built = rm.NurbsCurve(c.degree, c.knots, np.asarray(c.poles, float) + [1, 2, 3],
+                              c.weights)
+        edge = P.to_edge(built)
+        edge.tessellate(0.01)
+        curve, rep = P.curve_from_edge(edge)
+        self.assertTrue(rep["exact"], rep)
+        us = np.linspace(0, 1, 9)
+        np.testing.assert_allclose(curve.evaluate(us), [vec(edge.valueAt(u)) for u in us],
+                                   rtol=0, atol=1e-12)
+        self.assertEqual(curve.degree, 4)
+
 
 if __name__ == "__main__":
     unittest.main()
