@@ -87,6 +87,8 @@ def dump_shape(shape):
 def _value(v):
     if hasattr(v, "TypeId") and hasattr(v, "Name"):          # a linked object
         return "<" + v.Name + ">"
+    if hasattr(v, "ShapeType") and hasattr(v, "isNull"):      # e.g. a sketch's InternalShape
+        return "<shape>" if v.isNull() else f"<{v.ShapeType}: {len(v.Edges)} edges>"
     if isinstance(v, (list, tuple)):
         return [_value(x) for x in v]
     if isinstance(v, (bool, int, str)) or v is None:
@@ -95,7 +97,10 @@ def _value(v):
         return v
     return str(v)
 
-SKIP = {"Proxy", "Shape", "ExpressionEngine", "Visibility", "Label2", "_ElementMapVersion"}
+# FreeCAD's own bookkeeping, not the document's data: FreeCAD 1.0 also re-derives a
+# sketch's AttacherEngine ("Engine 3D" -> "Engine Plane") when it opens the file
+SKIP = {"Proxy", "Shape", "ExpressionEngine", "Visibility", "Label2", "_ElementMapVersion",
+        "AttacherEngine"}
 
 def dump_properties(o):
     out = {}
