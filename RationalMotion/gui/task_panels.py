@@ -5,6 +5,8 @@
 >>> ACTIVE["panel"] is None or hasattr(ACTIVE["panel"], "accept")
 True
 """
+import gc
+
 import FreeCAD
 import FreeCADGui
 from PySide import QtGui
@@ -17,6 +19,21 @@ ACTIVE = {"panel": None}   # the task panel on screen, for macros and tests
 
 # ---------------------------------------------------------------------------
 # task panels
+def _drop_stale_panel(new):
+    """Forget a recorded panel whose dialog FreeCAD closed itself (its document closed).
+
+    Its form's C++ widgets are gone, but their Python wrappers would live on through the
+    recorded panel; FreeCAD 1.0 builds .ui forms in C++, and a new widget at a reused
+    address could then be handed the old wrapper (a QWidget where a QComboBox is due).
+    """
+    stale = ACTIVE["panel"]
+    if stale is None or stale is new or FreeCADGui.Control.activeDialog():
+        return
+    ACTIVE["panel"] = None
+    stale.form = None
+    gc.collect()
+
+
 class TaskPanel:
     """A task panel owning one undo transaction: OK commits it, Cancel aborts it."""
     ui_file = None
@@ -24,6 +41,7 @@ class TaskPanel:
 
     def __init__(self, doc=None):
         self.doc = doc or FreeCAD.ActiveDocument
+        _drop_stale_panel(self)
         self.form = load_ui(self.ui_file)
         self._open = False
 
