@@ -373,3 +373,24 @@ def _run_doctest_block(block, namespace):
     if runner.failures:
         raise AssertionError(f"{block.path}:{block.line}: the doctest block fails as "
                              f"written:\n{out.getvalue()}")
+
+
+def motion_families(max_generic_order):
+    """``[(name, motion, t_range)]``: every named family of seed 000 §4/§6 on a range
+    where v0* has no root, and ``generic(m, k)`` for every class of each order
+    ``m <= max_generic_order`` (the sweep and recognition suites share them)."""
+    import RationalMotion as rm
+    mo = rm.motions
+    return [
+        ("quadratic_translation", mo.quadratic_translation(), (-1, 2)),
+        ("cubic_translation", mo.cubic_translation(), (0, 1)),
+        ("quartic_translation", mo.quartic_translation(), (-0.5, 1.5)),
+        ("darboux", mo.darboux(), (-1, 2)),
+        ("cubic_darboux", mo.cubic_darboux(), (-1, 1.5)),
+        ("roeschel_quartic", mo.roeschel_quartic(), (-1.5, 1.5)),
+        ("twin_crank", mo.twin_crank(), (-2, 2)),
+        ("spherical", mo.spherical(k=3, seed=1), (-1, 1)),
+        ("planar", mo.planar(), (0, 3)),
+        ("schoenflies", mo.schoenflies(), (-1, 1)),
+    ] + [(f"generic({m},{k})", mo.generic(m, k, seed=m * 10 + k), (-1, 1))
+         for m in range(1, max_generic_order + 1) for k in range(m // 2 + 1)]

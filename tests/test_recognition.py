@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 
 import RationalMotion as rm
+from helpers import motion_families
 from RationalMotion import profiles
 from RationalMotion.sweep import StraightProfileWarning
 
@@ -34,19 +35,7 @@ PROFILES = {
                                 RNG.normal(size=(5, 3)), RNG.uniform(0.5, 2, size=5)),
 }
 
-FAMILIES = [
-    ("quadratic_translation", rm.motions.quadratic_translation(), (-1, 2)),
-    ("cubic_translation", rm.motions.cubic_translation(), (0, 1)),
-    ("quartic_translation", rm.motions.quartic_translation(), (-0.5, 1.5)),
-    ("darboux", rm.motions.darboux(), (-1, 2)),
-    ("cubic_darboux", rm.motions.cubic_darboux(), (-1, 1.5)),
-    ("roeschel_quartic", rm.motions.roeschel_quartic(), (-1.5, 1.5)),
-    ("twin_crank", rm.motions.twin_crank(), (-2, 2)),
-    ("spherical", rm.motions.spherical(k=3, seed=1), (-1, 1)),
-    ("planar", rm.motions.planar(), (0, 3)),
-    ("schoenflies", rm.motions.schoenflies(), (-1, 1)),
-] + [(f"generic({m},{k})", rm.motions.generic(m, k, seed=m * 10 + k), (-1, 1))
-     for m in range(1, 7) for k in range(m // 2 + 1)]
+FAMILIES = motion_families(max_generic_order=6)
 
 
 # ---------------------------------------------------------------------------

@@ -10,7 +10,7 @@ import RationalMotion as rm
 from RationalMotion import profiles
 from RationalMotion.nurbs import knots_with_multiplicities
 from RationalMotion.sweep import StraightProfileWarning
-from helpers import dq_apply
+from helpers import motion_families, dq_apply
 
 RNG = np.random.default_rng(11)
 
@@ -38,19 +38,7 @@ def _arc_angle_points(a):
     return np.array([0.5, 0, 0]) + 0.7 * (np.cos(a)[:, None] * x + np.sin(a)[:, None] * y)
 
 
-FAMILIES = [
-    ("quadratic_translation", rm.motions.quadratic_translation(), (-1, 2)),
-    ("cubic_translation", rm.motions.cubic_translation(), (0, 1)),
-    ("quartic_translation", rm.motions.quartic_translation(), (-0.5, 1.5)),
-    ("darboux", rm.motions.darboux(), (-1, 2)),
-    ("cubic_darboux", rm.motions.cubic_darboux(), (-1, 1.5)),
-    ("roeschel_quartic", rm.motions.roeschel_quartic(), (-1.5, 1.5)),
-    ("twin_crank", rm.motions.twin_crank(), (-2, 2)),
-    ("spherical", rm.motions.spherical(k=3, seed=1), (-1, 1)),
-    ("planar", rm.motions.planar(), (0, 3)),
-    ("schoenflies", rm.motions.schoenflies(), (-1, 1)),
-] + [(f"generic({m},{k})", rm.motions.generic(m, k, seed=m * 10 + k), (-1, 1))
-     for m in range(1, 9) for k in range(m // 2 + 1)]
+FAMILIES = motion_families(max_generic_order=8)
 
 
 def _deviation(M, curve, S, t_range, n=31):
