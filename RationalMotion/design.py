@@ -40,6 +40,7 @@ from fractions import Fraction
 
 import numpy as np
 
+from .algebra.linalg import rref
 from .algebra.polynomial import Poly, is_exact_number
 from .motion import Motion
 from .nurbs import NurbsCurve
@@ -360,25 +361,8 @@ def _affine(C, e, tol=1e-11):
         return zero, np.eye(n, dtype=C.dtype) if not _is_exact_arr(C) else \
             _eye_obj(n), 0.0
     if _is_exact_arr(C):
-        A = [[Fraction(x) for x in list(C[i]) + list(e[i])] for i in range(C.shape[0])]
-        rows, cols = len(A), n
-        piv = []
-        r = 0
-        for c in range(cols):
-            k = next((i for i in range(r, rows) if A[i][c] != 0), None)
-            if k is None:
-                continue
-            A[r], A[k] = A[k], A[r]
-            inv = 1 / A[r][c]
-            A[r] = [x * inv for x in A[r]]
-            for i in range(rows):
-                if i != r and A[i][c] != 0:
-                    f = A[i][c]
-                    A[i] = [x - f * y for x, y in zip(A[i], A[r])]
-            piv.append(c)
-            r += 1
-            if r == rows:
-                break
+        A, piv = rref([list(C[i]) + list(e[i]) for i in range(C.shape[0])], pivot_columns=n)
+        r, rows = len(piv), len(A)
         res = 0.0
         for i in range(r, rows):
             if any(x != 0 for x in A[i][n:]):

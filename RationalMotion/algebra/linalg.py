@@ -27,12 +27,17 @@ def _fr(x):
     return Fraction(x)
 
 
-def rref(rows):
-    """Reduced row echelon form: ``(R, pivots)`` with R a list of Fraction rows."""
+def rref(rows, pivot_columns=None):
+    """Reduced row echelon form: ``(R, pivots)`` with R a list of Fraction rows.
+
+    ``pivot_columns``: pivot only in the first so many columns (an augmented matrix
+    ``[A | B]`` reduced for ``A x = B``); default all.
+    """
     A = [[_fr(x) for x in r] for r in rows]
     if not A:
         return A, []
-    n_rows, n_cols = len(A), len(A[0])
+    n_rows = len(A)
+    n_cols = len(A[0]) if pivot_columns is None else pivot_columns
     pivots = []
     r = 0
     for c in range(n_cols):
