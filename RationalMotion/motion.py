@@ -88,6 +88,11 @@ class Motion:
             raise ValueError("v0 is the zero polynomial: B[0,0] = v0* xi would vanish "
                              "identically (every point at infinity); give a non-zero v0")
         self.exact = all(p.is_exact for p in d + v + (v0,))
+        if not self.exact and not all(math.isfinite(float(c)) for p in d + v + (v0,)
+                                      for c in p.coeffs):
+            raise ValueError("a coefficient overflowed to inf while the motion was built "
+                             "(inputs near 1e154 and beyond square past the largest double); "
+                             "scale the input down (a motion is defined up to a factor)")
         d, v0, v = self._normal_form(d, v0, v, self.exact)
         self.d = _normalize_exactness(d, self.exact)
         self.v0 = _normalize_exactness((v0,), self.exact)[0]

@@ -356,3 +356,11 @@ def test_apply_bad_shapes():
         M.matrix(np.nan)
     with pytest.raises(ValueError, match="parameter values"):
         M.apply(np.zeros((3, 3)), np.zeros(4))
+
+
+def test_overflowing_dual_quaternion_is_a_clear_error():
+    """Regression (hypothesis): P, D near 1e154 square past the largest double; the
+    result was an OverflowError from Fraction(inf), now a ValueError saying so."""
+    with pytest.raises(ValueError, match="overflowed to inf"):
+        rm.Motion.from_dual_quaternion([0, 0, 0, 9.480751908109177e+153],
+                                       [0, 0, 9.480751908109176e+153, 0])
