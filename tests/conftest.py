@@ -13,3 +13,13 @@ if ROOT not in sys.path:            # `import RationalMotion` from any working d
     sys.path.insert(0, ROOT)
 
 collect_ignore = ["freecad", "gui", "ocp"]
+
+# CI runs the same hypothesis examples every time (a failure there is reproducible, and
+# a landing never depends on luck); developers' runs stay random and explore further.
+try:
+    from hypothesis import settings as _settings
+    _settings.register_profile("ci", derandomize=True)
+    if os.environ.get("CI"):
+        _settings.load_profile("ci")
+except ImportError:                 # hypothesis is a test dependency; deps install it
+    pass
