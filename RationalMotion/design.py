@@ -42,7 +42,7 @@ import numpy as np
 
 from .algebra.linalg import rref
 from .algebra.polynomial import Poly, is_exact_number
-from .motion import Motion
+from .motion import Motion, points_and_times
 from .nurbs import NurbsCurve
 
 __all__ = ["Pose", "interpolate", "spline", "hermite", "SplineMotion", "velocity",
@@ -1249,19 +1249,7 @@ class SplineMotion:
 
     def apply(self, points, t):
         """Images of Cartesian ``points`` (N, 3) or (3,) at ``t`` (scalar or N values)."""
-        P = np.asarray(points, dtype=float)
-        single = P.ndim == 1
-        if P.shape[-1] != 3 or P.ndim > 2:
-            raise ValueError(f"apply: points must have shape (N, 3) or (3,), got {P.shape}")
-        if not np.all(np.isfinite(P)):
-            raise ValueError("apply: points contain NaN or inf")
-        P2 = P.reshape(-1, 3)
-        ta = np.asarray(t, dtype=float)
-        if ta.ndim > 1:
-            raise ValueError(f"apply: t must be a scalar or a 1-D array, got shape {ta.shape}")
-        if ta.ndim == 1 and len(ta) != len(P2) and len(P2) != 1:
-            raise ValueError(f"apply: {len(ta)} parameter values for {len(P2)} points; give "
-                             "one t or one t per point")
+        P2, ta, single = points_and_times(points, t)
         B = self.matrix(np.atleast_1d(ta))              # (T, 4, 4)
         H = B[:, :, 0][:, None] + np.einsum("tij,nj->tni", B[:, :, 1:], P2)
         if ta.ndim == 0:

@@ -181,21 +181,7 @@ class Motion:
 
         ``t`` is a scalar (all points at one time) or an array of N values (pairs).
         """
-        P = np.asarray(points, dtype=float)
-        single = P.ndim == 1
-        if P.shape[-1] != 3 or P.ndim > 2:
-            raise ValueError(f"apply: points must have shape (N, 3) or (3,), got {P.shape}")
-        if not np.all(np.isfinite(P)):
-            raise ValueError("apply: points contain NaN or inf")
-        P2 = P.reshape(-1, 3)
-        ta = np.asarray(t, dtype=float)
-        if not np.all(np.isfinite(ta)):
-            raise ValueError("apply: t contains NaN or inf")
-        if ta.ndim > 1:
-            raise ValueError(f"apply: t must be a scalar or a 1-D array, got shape {ta.shape}")
-        if ta.ndim == 1 and len(ta) != len(P2) and len(P2) != 1:
-            raise ValueError(f"apply: {len(ta)} parameter values for {len(P2)} points; give "
-                             "one t or one t per point")
+        P2, ta, single = points_and_times(points, t)
         # Horner's rule on the homogeneous images: H = sum_n t^n C_n (1, p)
         ph = np.column_stack([np.ones(len(P2)), P2])
         C = self._coefficient_array()
@@ -436,6 +422,28 @@ class Motion:
 
 
 # ------------------------------------------------------------------------------
+def points_and_times(points, t):
+    """Checked arguments of ``apply``: ``(P2, ta, single)`` with P2 of shape (N, 3),
+    ``ta`` a float scalar or N values, ``single`` for a (3,) point.  Shared by every
+    motion class that offers ``apply(points, t)``."""
+    P = np.asarray(points, dtype=float)
+    single = P.ndim == 1
+    if P.shape[-1] != 3 or P.ndim > 2:
+        raise ValueError(f"apply: points must have shape (N, 3) or (3,), got {P.shape}")
+    if not np.all(np.isfinite(P)):
+        raise ValueError("apply: points contain NaN or inf")
+    P2 = P.reshape(-1, 3)
+    ta = np.asarray(t, dtype=float)
+    if not np.all(np.isfinite(ta)):
+        raise ValueError("apply: t contains NaN or inf")
+    if ta.ndim > 1:
+        raise ValueError(f"apply: t must be a scalar or a 1-D array, got shape {ta.shape}")
+    if ta.ndim == 1 and len(ta) != len(P2) and len(P2) != 1:
+        raise ValueError(f"apply: {len(ta)} parameter values for {len(P2)} points; give "
+                         "one t or one t per point")
+    return P2, ta, single
+
+
 def _point(point):
     if isinstance(point, np.ndarray):
         point = point.tolist()
